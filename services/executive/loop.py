@@ -83,6 +83,12 @@ class RunSettings:
     max_fruitless_failures: int = 3
     # Cycles of obstructions broken (forgotten and re-checked) before giving up.
     max_cycle_breaks: int = 10
+    # Dead ends (the task planner finds no plan under the learned predicates and no
+    # cycle explains it, or failures keep teaching nothing) answered by forgetting
+    # everything and re-checking with fresh samples, before giving up. Each predicate
+    # came from one sample of grasps and placements; a different sample often needs
+    # none of them.
+    max_resets: int = 3
 
 
 class RunFailed(Exception):
@@ -102,18 +108,26 @@ class Knowledge:
     def clear(self) -> None:
         self._facts.clear()
 
-    def learn(self, failure: Failure, world: WorldState) -> list[Fact]:
+    def learn(
+        self, failure: Failure, world: WorldState, holding_now: bool = False
+    ) -> list[Fact]:
         """obstructs(o, target) for each obstructor; and where an obstructor stands on a
         slot and blocks an object, leaveClear(slot, target): that slot must stay empty
         until the target has been lifted (the paper's section 5.1.1), or the planner would
-        put the obstructor straight back."""
+        put the obstructor straight back.
+
+        `holding_now`: the robot holds an object in the state the task is re-planned
+        from."""
         objects = {o.id: o for o in world.scene.objects}
         slots = {sl.id for s in world.scene.surfaces for sl in s.slots}
+        surfaces = {s.id for s in world.scene.surfaces}
+        open_surface = failure.target in surfaces and failure.target not in slots
         new: list[Fact] = []
-        if failure.reason == "no_placement" and failure.target not in slots:
-            # A crowded open surface: obstructs(o, table) would forbid every place on
-            # it until o is picked, and picking o needs a place - a dead end. The
-            # placement is drawn afresh on the retry instead.
+        if open_surface and (failure.reason == "no_placement" or holding_now):
+            # obstructs(o, table) forbids every place on the table until o is picked.
+            # For a crowded table, picking o needs a place; with an object in the hand,
+            # o cannot be picked before it is put down: dead ends both. The placement
+            # is drawn afresh on the retry instead.
             return new
         for o in failure.obstructors:
             if o == failure.target:
@@ -190,6 +204,7 @@ class Run:
         # with the knowledge base and cleared with it.
         self.protected: set[str] = set()
         self._cycle_breaks = 0
+        self._resets = 0
         self.actions: list[str] = []
         self.replans = 0
         self.iteration = 0
@@ -212,7 +227,9 @@ class Run:
             setattr(self.timing, field, getattr(self.timing, field) + time.perf_counter() - t)
 
     def _seed(self, salt: int = 0) -> int:
-        return (self.settings.seed * 1_000_003 + self.iteration * 7919 + salt) % (2**31)
+        return (
+            self.settings.seed * 1_000_003 + self.iteration * 7919 + self._resets * 104_729 + salt
+        ) % (2**31)
 
     def _check_budget(self) -> None:
         if self.cancelled.is_set():
@@ -245,6 +262,13 @@ class Run:
                     reason="obstruction_cycle",
                     added=[],
                 )
+                continue
+            if (
+                reply.status == "unsolvable"
+                and self.kb.facts
+                and self._resets < self.settings.max_resets
+            ):
+                self._reset(f"no plan under {len(self.kb.facts)} learned predicates")
                 continue
             break
         if reply.status != "solved":
@@ -312,15 +336,48 @@ class Run:
         )
         return reply
 
-    def _learn(self, failure: Failure, world: WorldState) -> None:
-        """Failure causes become predicates; the task is then re-planned."""
-        new = self.kb.learn(failure, world)
+    def _reset(self, why: str) -> None:
+        self._resets += 1
+        self._fruitless = 0
+        self.replans += 1
+        self.emit(
+            "replan",
+            f"{why}: everything learned is forgotten (reset {self._resets} of "
+            f"{self.settings.max_resets}), to be re-checked with fresh samples",
+            reason="dead_end",
+            added=[],
+        )
+        self._forget()
+
+    def _forget(self) -> None:
+        """Drop the knowledge base and what was derived with it."""
+        self.kb.clear()
+        self.protected.clear()
+        self._cycle_breaks = 0
+        self.cache.clear()
+
+    def _motion_failed(self, failure: Failure, world: WorldState) -> None:
+        # The cached binding is the one that has no path: re-used, it would fail the
+        # same way, so the retry draws a new grasp or placement.
+        self.cache.pop(str(failure.action), None)
+        self._learn(failure, world, world)
+
+    def _learn(
+        self, failure: Failure, world: WorldState, now: WorldState | None = None
+    ) -> None:
+        """Failure causes become predicates; the task is then re-planned (from `now`,
+        by default `world`)."""
+        now = now or world
+        new = self.kb.learn(failure, world, holding_now=now.held is not None)
         self.replans += 1
         if new:
             self._fruitless = 0
         else:
             self._fruitless += 1
             if self._fruitless > self.settings.max_fruitless_failures:
+                if self._resets < self.settings.max_resets:
+                    self._reset(f"{failure.reason} at {failure.action} and nothing left to learn")
+                    return
                 raise RunFailed(f"{failure.reason} at {failure.action} and nothing left to learn")
         self.emit(
             "replan",
@@ -430,20 +487,21 @@ class Run:
                 raise RunFailed("plan exhausted but the goal is not reached")
             checked = self._check(world, window, i)
             if checked.failure is not None:
-                self._learn(checked.failure, _world_at_failure(world, checked))
+                self._learn(checked.failure, _world_at_failure(world, checked), world)
                 plan = None
                 continue
             g = checked.geometry[0]
             motion = self._motion(world, g)
             if motion.status != "ok":
                 assert motion.failure is not None
-                self._learn(motion.failure, world)
+                self._motion_failed(motion.failure, world)
                 plan = None
                 continue
             expected = predicted_world(world, g)
             world = self._execute(world, g, motion)
             if self._compare(expected, world):
                 # Algorithm 1, lines 4-7: adopt the perceived state, forget, re-plan.
+                # (The IK cache stays: its hints are re-checked against what was seen.)
                 self.kb.clear()
                 self.protected.clear()
                 self._cycle_breaks = 0
@@ -467,7 +525,7 @@ class Run:
             plan = self._task_plan(world)
             checked = self._check(world, plan, 0)
             if checked.failure is not None:
-                self._learn(checked.failure, _world_at_failure(world, checked))
+                self._learn(checked.failure, _world_at_failure(world, checked), world)
                 continue
             motions: list[MotionReply] = []
             w = world
@@ -475,7 +533,8 @@ class Run:
                 m = self._motion(w, g)
                 if m.status != "ok":
                     assert m.failure is not None
-                    self._learn(m.failure, w)
+                    self.cache.pop(str(m.failure.action), None)
+                    self._learn(m.failure, w, world)
                     break
                 motions.append(m)
                 w = predicted_world(w, g)
@@ -485,10 +544,7 @@ class Run:
                 expected = predicted_world(world, g)
                 world = self._execute(world, g, m)
                 if self._compare(expected, world):
-                    self.kb.clear()
-                    self.protected.clear()
-                    self._cycle_breaks = 0
-                    self.cache.clear()
+                    self._forget()
                     self.replans += 1
                     self.emit(
                         "replan",

@@ -231,3 +231,72 @@ def test_knowledge_tracks_picks_and_breaks_cycles() -> None:
     ]
     kb.executed(_act("pick", "object_1"))  # lifting it ends what it obstructed
     assert kb.facts == []
+
+
+class NoPathOnce(ScriptedWorld):
+    """The first motion for placing object_1 finds no path; later ones do."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.motions: list[MotionRequest] = []
+        self.checks: list[CheckRequest] = []
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        self.checks.append(req)
+        return super().check(req)
+
+    def motion(self, req: MotionRequest) -> MotionReply:
+        self.motions.append(req)
+        place = req.geometry.action.name == "place"
+        if place and not [m for m in self.motions[:-1] if m.geometry.action.name == "place"]:
+            fail = Failure(
+                action_index=0,
+                action=req.geometry.action,
+                reason="no_path",
+                obstructors=["object_2"],
+                target="table",
+            )
+            return MotionReply(status="failed", failure=fail)
+        return super().motion(req)
+
+
+def test_place_without_path_redraws_instead_of_forbidding_the_table() -> None:
+    world = NoPathOnce()
+    result, _ = _run(world, horizon=4)
+    assert result.status == "succeeded"
+    # obstructs(object_2, table) with object_1 in the hand would be a dead end: not learned.
+    assert not any(
+        f.name == "obstructs" and f.args[1] == "table" for p in world.plans for f in p.init
+    )
+    # The re-check after the failure got no hint for the failed place: a new placement.
+    after = world.checks[-1]
+    assert not [h for h in after.hints if h.action.name == "place"]
+
+
+class DeadEnd(ScriptedWorld):
+    """Unsolvable while any obstructs fact is given, the first two times."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.refusals = 0
+
+    def plan(self, req: PlanRequest) -> PlanReply:
+        if any(f.name == "obstructs" for f in req.init) and self.refusals < 2:
+            self.refusals += 1
+            self.plans.append(req)
+            return PlanReply(status="unsolvable")
+        return super().plan(req)
+
+
+def test_dead_end_resets_the_knowledge_base_and_recovers() -> None:
+    world = DeadEnd()
+    result, events = _run(world, horizon=4)
+    assert result.status == "succeeded"
+    assert sum(1 for k, m in events if k == "replan" and "reset" in m) >= 1
+
+
+def test_dead_end_gives_up_after_max_resets() -> None:
+    world = DeadEnd()
+    result, events = _run(world, horizon=4, max_resets=0)
+    assert result.status == "failed"
+    assert "unsolvable" in result.message
