@@ -18,12 +18,17 @@ from proto.messages import (
     WorldState,
 )
 from proto.scene import Pose, Scene, Surface
+from services.geometry.transforms import axis_tilt
 
 # Objects this close (m) to where they were expected count as unmoved. Above what a
 # set-down and release shift a placed cylinder in the simulator (up to ~8 mm measured)
 # and a few millimetres of perception noise, well below the paper's Clutter
 # perturbation of (+0.02, +0.02) m, i.e. 2.8 cm.
 DEFAULT_POSITION_TOLERANCE = 0.015
+# An object whose axis turned this far (rad) from the expected one has tipped: leaning
+# on a neighbour or lying down, which the next grasp must know (perception noise here
+# is on positions only).
+TILT_TOLERANCE = 0.1
 
 
 def observed_world(scene: Scene, obs: Observation) -> WorldState:
@@ -73,8 +78,11 @@ def mismatches(
         ):
             continue  # off every support (fallen to the floor): out of play, not news
         d = _dist(o.pose, seen_poses[o.id])
+        tilt = axis_tilt(o.pose, seen_poses[o.id])
         if d > tolerance:
             out.append(f"{o.id} moved {d * 100:.1f} cm")
+        if tilt > TILT_TOLERANCE:
+            out.append(f"{o.id} tipped {math.degrees(tilt):.0f} degrees")
     return out
 
 

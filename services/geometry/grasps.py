@@ -25,6 +25,15 @@ GRASP_HEIGHT_FRACTION = 0.5  # where along the cylinder's height the tool frame 
 # flipped one (x up) on the Panda; on the UR5 it makes 45 of the 75 picks of Clutter
 # Table 15/problem_0..4 feasible, against 33 with x up.
 TOOL_X_ALONG_AXIS = -1.0
+# A cylinder whose axis is this far (rad) from vertical lies on its side (one knocked
+# over). Its side grasps around the axis include the ones from above; with the tool on
+# the axis, a 0.015 m radius puts the fingertips into the table (the Panda's reach
+# ~0.012 m past its tool frame), so the tool stops this far back along the approach.
+# The pads are parallel, so they still close on the widest points, at the axis
+# height, while it stays within their half-length (~0.009 m). The grasp is the same
+# transform as an upright side grasp: the object is set down upright (righted).
+LYING_TILT = 1.0
+LYING_STANDOFF = 0.006
 
 
 def side_grasp_yaws(start: float, count: int) -> list[float]:
@@ -40,22 +49,37 @@ def random_yaw_start(rng: np.random.Generator) -> float:
 
 
 def tool_in_object(
-    cylinder: Cylinder, yaw: float, height_fraction: float = GRASP_HEIGHT_FRACTION
+    cylinder: Cylinder,
+    yaw: float,
+    height_fraction: float = GRASP_HEIGHT_FRACTION,
+    standoff: float = 0.0,
 ) -> pin.SE3:
     """The tool pose in the object frame for a side grasp from direction `yaw`.
 
     `yaw` is the direction (about the object's z axis, in its frame) the hand comes
-    from: the tool sits on the axis and its z points back towards the axis, i.e. along
-    -(cos yaw, sin yaw, 0).
+    from: the tool sits on the axis, or `standoff` back from it, and its z points back
+    towards the axis, i.e. along -(cos yaw, sin yaw, 0).
     """
     if not 0.0 <= height_fraction <= 1.0:
         raise ValueError(f"height_fraction: must be in [0, 1], got {height_fraction}")
+    if not 0.0 <= standoff < cylinder.radius + 0.05:
+        raise ValueError(f"standoff: must be in [0, radius + 0.05), got {standoff}")
     approach = -np.array([math.cos(yaw), math.sin(yaw), 0.0])
     x_axis = np.array([0.0, 0.0, TOOL_X_ALONG_AXIS])
     y_axis = np.cross(approach, x_axis)
     rotation = np.column_stack([x_axis, y_axis, approach])
-    position = np.array([0.0, 0.0, (height_fraction - 0.5) * cylinder.height])
+    position = np.array([0.0, 0.0, (height_fraction - 0.5) * cylinder.height]) - standoff * approach
     return pin.SE3(rotation, position)
+
+
+def axis_tilt_from_vertical(rotation: np.ndarray) -> float:
+    """The angle (rad) between an object's z axis and the world's."""
+    return float(math.acos(max(-1.0, min(1.0, float(rotation[2, 2])))))
+
+
+def standoff_for(rotation: np.ndarray) -> float:
+    """How far back from the axis side grasps of a cylinder so oriented stop."""
+    return LYING_STANDOFF if axis_tilt_from_vertical(rotation) > LYING_TILT else 0.0
 
 
 def grasp_of(tool_pose_in_object: pin.SE3) -> pin.SE3:

@@ -68,7 +68,10 @@ class MotionStats:
 # a glass: a free joint-space path may roll the wrist and swing a 0.2 m cylinder
 # through 100 degrees, which no real two-finger grip holds (measured in the
 # simulator: it slid and was set down toppled). Pick and place keep it upright.
+# One picked lying (knocked over) is righted on the way: its limit is the tilt it
+# starts the carry with, plus CARRY_TILT_SLACK, so it may only come nearer upright.
 MAX_CARRY_TILT = 0.3
+CARRY_TILT_SLACK = 0.05
 # How far (rad, per joint) from a start in contact its contacts are tolerated.
 ESCAPE_RADIUS = 0.15
 
@@ -80,6 +83,7 @@ class _Segment:
     held_may_touch: frozenset[str] = frozenset()
     # The held object's axis in the tool frame, when the segment must keep it upright.
     carried_axis: Vector | None = None
+    max_tilt: float = MAX_CARRY_TILT
     # A start that already touches objects (one that settled against the hand after a
     # place, or the hand left within the safety margin of one): near it, those
     # contacts are allowed, so the arm can move away instead of being stuck. A start
@@ -98,9 +102,13 @@ class _Segment:
         return self.carried_axis is None or self._upright(q)
 
     def _upright(self, q: Vector) -> bool:
+        return self.tilt(q) <= self.max_tilt
+
+    def tilt(self, q: Vector) -> float:
+        """How far (rad) the carried object's axis is from vertical at `q`."""
         assert self.carried_axis is not None
         axis_z = float(self.world.tool_pose(q).rotation[2] @ self.carried_axis)
-        return axis_z >= math.cos(MAX_CARRY_TILT)
+        return math.acos(max(-1.0, min(1.0, axis_z)))
 
     def collisions(self, q: Vector) -> set[str]:
         return self.world.collisions(q, self.ignore, self.held_may_touch)
@@ -220,6 +228,9 @@ class _ActionPlanner:
         state, g = self.request.state, self.request.geometry
         approach_world = CollisionWorld(self.robot, state)
         approach = _Segment(approach_world, carried_axis=self._carried_axis())
+        if approach.carried_axis is not None:
+            started = approach.tilt(self.start) + CARRY_TILT_SLACK
+            approach = replace(approach, max_tilt=max(MAX_CARRY_TILT, started))
         if self.kind == "pick":
             engage = _Segment(approach_world, ignore=frozenset({g.object_id}))
             lifted = state.model_copy(

@@ -170,6 +170,7 @@ def bind_pick(
         )
 
     object_frame = pose_to_se3(obj.pose)
+    standoff = grasps.standoff_for(object_frame.rotation)
     object_ids = {o.id for o in predicted.scene.objects}
     yaws = grasps.side_grasp_yaws(grasps.random_yaw_start(ctx.rng), ctx.max_grasps)
     holding: CollisionWorld | None = None
@@ -181,7 +182,7 @@ def bind_pick(
         return free.is_valid(q, ignore=(obj_id,))
 
     for order, yaw in enumerate(yaws):
-        tool_in_object = grasps.tool_in_object(shape, yaw)
+        tool_in_object = grasps.tool_in_object(shape, yaw, standoff=standoff)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
         # a colliding solution is kept to say what is in the way.

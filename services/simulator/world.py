@@ -267,6 +267,7 @@ class SimWorld:
         comes within `STALL_GAP` of that body, so the grasp never catches it."""
         ph = self.physics
         self._gripper_closed = True
+        self._anchor_fingers(ph.finger.anchor)
         self._command_fingers_closing()
         stalled: set[int] = set()
         needed = max(1, self._steps_for(ph.gripper_still_s))
@@ -301,9 +302,17 @@ class SimWorld:
                     force=self.physics.grip_force,
                 )
 
+    def _anchor_fingers(self, on: bool) -> None:
+        for finger in self._fingers:
+            self._p.changeDynamics(self._robot, finger, frictionAnchor=int(on))
+
     def _open_gripper(self) -> int:
         ph = self.physics
         self._gripper_closed = False
+        # An anchored contact holds on to its first point while the pads part, so an
+        # opening finger dragged the object with it (measured: a released cylinder left
+        # touching one pad, 30 mm from the other, and toppled by the retreat).
+        self._anchor_fingers(False)
         target = self.robot_facts.finger_open
         limit = self._steps_for(ph.gripper_max_s)
         pos, _ = self._finger_state()
@@ -416,6 +425,17 @@ class SimWorld:
                 )
             )
             for finger in self._fingers
+        ]
+
+    def finger_distances(self, object_id: str, within: float = 0.05) -> list[float]:
+        """Per finger: its closest distance to the object (m), capped at `within`."""
+        body = self._body(object_id)
+        return [
+            min(
+                (c[8] for c in self._p.getClosestPoints(self._robot, body, within, linkIndexA=f)),
+                default=within,
+            )
+            for f in self._fingers
         ]
 
     def holding(self) -> str | None:

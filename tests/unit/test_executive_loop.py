@@ -3,6 +3,7 @@ the real workers are exercised in tests/e2e)."""
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from proto.messages import (
@@ -300,3 +301,19 @@ def test_dead_end_gives_up_after_max_resets() -> None:
     result, events = _run(world, horizon=4, max_resets=0)
     assert result.status == "failed"
     assert "unsolvable" in result.message
+
+
+def test_a_tipped_object_is_a_mismatch_even_where_it_stands() -> None:
+    from proto.messages import WorldState
+    from services.executive.state import TILT_TOLERANCE, mismatches
+
+    world = WorldState(scene=SCENE, q=Q)
+    objs = list(SCENE.objects)
+    o = objs[3]
+    objs[3] = o.model_copy(update={"pose": Pose(xyz=o.pose.xyz, rpy=(2 * TILT_TOLERANCE, 0, 0))})
+    seen = WorldState(scene=SCENE.model_copy(update={"objects": objs}), q=Q)
+    degrees = math.degrees(2 * TILT_TOLERANCE)
+    assert mismatches(world, seen) == [f"{o.id} tipped {degrees:.0f} degrees"]
+    objs[3] = o.model_copy(update={"pose": Pose(xyz=o.pose.xyz, rpy=(0.5 * TILT_TOLERANCE, 0, 0))})
+    seen = WorldState(scene=SCENE.model_copy(update={"objects": objs}), q=Q)
+    assert mismatches(world, seen) == []

@@ -387,3 +387,26 @@ def test_a_hand_made_ring_names_its_members_as_obstructors(robot: RobotModel) ->
     assert names and names <= {o.id for o in ring}
     freed = without(scene, names)
     assert run(freed, robot, act("pick", "target")).failure is None
+
+
+def test_lying_cylinder_is_grasped_from_above_clear_of_the_table(robot: RobotModel) -> None:
+    """A knocked-over cylinder: its grasps around the (now level) axis include the ones
+    from above; the tool stops LYING_STANDOFF short of the axis so the fingertips clear
+    the table, and the place that follows stands it upright."""
+    scene = load_scene("tests/e2e/scenes/knocked_over.yaml")
+    lying = next(o for o in scene.objects if o.id == "object_0")
+    frame = pose_to_se3(lying.pose)
+    assert grasps.standoff_for(frame.rotation) == grasps.LYING_STANDOFF
+    assert grasps.standoff_for(pose_to_se3(Pose()).rotation) == 0.0
+
+    reply = run(scene, robot, act("pick", "object_0"), act("place", "object_0"))
+    assert reply.failure is None, reply.failure
+    pick, place = reply.geometry
+    tool = frame * pose_to_se3(pick.grasp).inverse()
+    assert tool.rotation[2, 2] < -0.9  # approaching downwards
+    axis = frame.rotation[:, 2]
+    off = tool.translation - frame.translation
+    off_axis = off - (off @ axis) * axis
+    assert float(np.linalg.norm(off_axis)) == pytest.approx(grasps.LYING_STANDOFF, abs=1e-3)
+    assert place.placement is not None
+    assert max(abs(place.placement.rpy[0]), abs(place.placement.rpy[1])) < 1e-6

@@ -1,0 +1,120 @@
+"""A knocked-over cylinder, end to end in one process: the real reasoner (Pinocchio,
+coal), motion planner (OMPL) and simulator (PyBullet) bind, plan and execute a pick of
+a cylinder lying on its side and a place that stands it upright again; and a static
+run in which every released object stays where it was set down."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from proto.messages import (
+    Action,
+    CheckRequest,
+    CreateWorld,
+    ExecuteRequest,
+    MotionRequest,
+    RunRef,
+    WorldState,
+)
+from proto.scene import Pose
+from services.common.scenarios import load_scene
+from services.executive.state import observed_world
+from services.geometry.transforms import axis_tilt
+from services.motion_planner.core import plan_motion
+from services.reasoner.core import check
+from services.simulator import Simulator
+
+SCENE = "tests/e2e/scenes/knocked_over.yaml"
+UPRIGHT = Pose()
+
+
+@pytest.fixture
+def sim() -> Iterator[Simulator]:
+    s = Simulator()
+    yield s
+    s.close()
+
+
+def _pick_and_place(sim: Simulator, obj: str) -> list[tuple[str | None, Pose, list[float]]]:
+    """Bind pick(obj) and place(obj) in one check, then plan and execute each from the
+    observed world: (held, pose of obj, finger-to-obj distances) after each."""
+    scene = load_scene(SCENE)
+    sim.create(CreateWorld(run_id="r", scene=scene, seed=0))
+    world: WorldState = observed_world(scene, sim.observe(RunRef(run_id="r")))
+    actions = [Action(name="pick", args=[obj, "table"]), Action(name="place", args=[obj, "table"])]
+    reply = check(CheckRequest(state=world, actions=actions, seed=0))
+    assert reply.failure is None, reply.failure
+    out = []
+    for g in reply.geometry:
+        motion = plan_motion(
+            MotionRequest(state=world, geometry=g, timeout_s=10.0, attempts=3, seed=0)
+        )
+        assert motion.status == "ok", motion.failure
+        done = sim.execute(
+            ExecuteRequest(
+                run_id="r",
+                action=g.action,
+                object_id=g.object_id,
+                gripper="close" if g.action.name == "pick" else "open",
+                approach=motion.approach,
+                engage=motion.engage,
+                retreat=motion.retreat,
+            )
+        )
+        obs = sim.observe(RunRef(run_id="r"))
+        w = sim.world("r")
+        out.append((done.holding, obs.objects[obj], w.finger_distances(obj)))
+        world = observed_world(scene, obs)
+    return out
+
+
+def test_lying_cylinder_is_picked_from_above_and_set_down_upright(sim: Simulator) -> None:
+    scene = load_scene(SCENE)
+    lying = next(o for o in scene.objects if o.id == "object_0")
+    assert axis_tilt(lying.pose, UPRIGHT) > math.radians(80)
+
+    (held, lifted, _), (after, placed, fingers) = _pick_and_place(sim, "object_0")
+    assert held == "object_0"
+    assert lifted.xyz[2] > lying.pose.xyz[2] + 0.03  # off the table, in the hand
+    assert after is None
+    assert axis_tilt(placed, UPRIGHT) < math.radians(5)  # righted
+    assert min(fingers) > 0.005  # both fingers parted from it
+
+
+def test_static_run_disturbs_nothing_it_sets_down(tmp_path: Path) -> None:
+    """clutter_table/15/problem_5, Panda, h=6: a released cylinder used to stay stuck to
+    one pad as the hand opened (an anchored contact) and the retreat tipped it 27
+    degrees; the hand then caught it instead of the goal object. In a static scene
+    any mismatch means the robot disturbed something."""
+    events = tmp_path / "events.jsonl"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "clients.cli",
+            "solve",
+            "clutter_table/15/problem_5",
+            "--robot",
+            "panda",
+            "--horizon",
+            "6",
+            "--events",
+            str(events),
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert out["status"] == "succeeded", out
+    kinds = [json.loads(line)["kind"] for line in events.read_text().splitlines()]
+    assert "execution" in kinds and "mismatch" not in kinds
