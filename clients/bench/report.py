@@ -267,9 +267,11 @@ def _span(records: Sequence[TrialRecord]) -> str:
         return datetime.fromtimestamp(t, UTC).strftime("%Y-%m-%d %H:%M:%S UTC")
 
     busy = sum(r.bench_s for r in records)
+    versions = sorted({r.code_version for r in records if r.code_version})
     return (
         f"Trials ran from {iso(a)} to {iso(z)} ({z - a:.0f} s from first start to last end; "
         f"{busy:.0f} s of trial wall time summed over trials)."
+        + (f" Code: {', '.join(f'`{v}`' for v in versions)}." if versions else "")
     )
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import math
 import signal
+import subprocess
 import sys
 import threading
 import time
@@ -75,6 +76,7 @@ class TrialRecord(BaseModel):
     run_id: str = ""
     started_at: float = 0.0  # unix time
     finished_at: float = 0.0
+    code_version: str = ""  # the commit the trial ran (see code_version())
 
     @property
     def key(self) -> str:
@@ -100,6 +102,7 @@ def record_for(
     finished_at: float,
     bench_s: float,
     unavailable_events: int = 0,
+    code_version: str = "",
 ) -> TrialRecord:
     t = result.timing
     planning = t.task_planning_s + t.reasoning_s + t.motion_planning_s
@@ -137,7 +140,27 @@ def record_for(
         run_id=result.run_id,
         started_at=started_at,
         finished_at=finished_at,
+        code_version=code_version,
     )
+
+
+def code_version(where: Path | None = None) -> str:
+    """The git commit of the code the bench runs (`<sha>-dirty` with uncommitted
+    changes to tracked files), so each results line says what produced it; "" outside
+    a git checkout."""
+    where = where or Path(__file__).resolve().parent
+    try:
+        sha = subprocess.run(
+            ["git", "rev-parse", "--short=12", "HEAD"],
+            cwd=where, capture_output=True, text=True, timeout=10, check=True,
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            cwd=where, capture_output=True, text=True, timeout=10, check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+    return f"{sha}-dirty" if dirty else sha
 
 
 # ---------------------------------------------------------------- the results file
@@ -417,6 +440,7 @@ class StackSubmitter:
         self._client: Client | None = None
         self._sub: zenoh.Subscriber[None] | None = None
         self._closing = threading.Event()
+        self.code_version = code_version()
 
     def __enter__(self) -> StackSubmitter:
         self.stack.__enter__()
@@ -507,7 +531,13 @@ class StackSubmitter:
             with self._lock:
                 self._waiters.pop(run_id, None)
         return record_for(
-            trial, result, started, time.time(), time.monotonic() - t0, waiter.unavailable
+            trial,
+            result,
+            started,
+            time.time(),
+            time.monotonic() - t0,
+            waiter.unavailable,
+            self.code_version,
         )
 
     def _wait(self, run_id: str, waiter: _Waiter, patience_s: float) -> RunResult:

@@ -88,7 +88,7 @@ class RunSettings:
     # everything and re-checking with fresh samples, before giving up. Each predicate
     # came from one sample of grasps and placements; a different sample often needs
     # none of them.
-    max_resets: int = 3
+    max_resets: int = 5
 
 
 class RunFailed(Exception):
@@ -204,6 +204,7 @@ class Run:
         # with the knowledge base and cleared with it.
         self.protected: set[str] = set()
         self._cycle_breaks = 0
+        self._broken: list[set[str]] = []  # cycles broken since the knowledge was cleared
         self._resets = 0
         self.actions: list[str] = []
         self.replans = 0
@@ -252,6 +253,12 @@ class Run:
                 and self._cycle_breaks < self.settings.max_cycle_breaks
                 and (caught := self.kb.break_cycles())
             ):
+                if caught in self._broken and self._resets < self.settings.max_resets:
+                    # The same objects block each other again with the same samples
+                    # protected: breaking it once more would only repeat it.
+                    self._reset(f"obstructions among {', '.join(sorted(caught))} recur")
+                    continue
+                self._broken.append(caught)
                 self._cycle_breaks += 1
                 self.protected |= caught
                 self.replans += 1
@@ -354,6 +361,7 @@ class Run:
         self.kb.clear()
         self.protected.clear()
         self._cycle_breaks = 0
+        self._broken.clear()
         self.cache.clear()
 
     def _motion_failed(self, failure: Failure, world: WorldState) -> None:
@@ -505,6 +513,7 @@ class Run:
                 self.kb.clear()
                 self.protected.clear()
                 self._cycle_breaks = 0
+                self._broken.clear()
                 self.replans += 1
                 plan = None
                 self.emit(

@@ -45,6 +45,15 @@ class PhysicsParams:
     # tipping angle; at 0.5 too; at 1.0 every set-down of that problem stood upright.
     # The anchor keeps sticking contacts from creeping (~7 mm of slip without it).
     finger: Contact = Contact(lateral=1.2, spinning=1.0, rolling=0.001, anchor=True)
+    # A cylinder lying on its side rolls on a line contact, and a real one soon stops
+    # (rolling resistance); with none, one knocked over rolled 4 m, off the table. So
+    # an object lying (axis more than `lying_tilt` rad from vertical, checked every
+    # `roll_check_s`) gets this rolling friction: 0.002 m stops a 0.015 m cylinder
+    # pushed at 0.3 m/s within ~3 cm. Upright objects go without it (its cost is
+    # ~40 % of the step time with 40 objects resting).
+    lying_rolling: float = 0.002
+    lying_tilt: float = 1.0
+    roll_check_s: float = 0.1
 
     # Arm motors: PyBullet's POSITION_CONTROL is a velocity constraint
     #   v* = kp * (q_d - q) / dt + v_d (velocity gain 1)

@@ -8,6 +8,7 @@ observations.
 
 from __future__ import annotations
 
+import math
 import threading
 from collections.abc import Sequence
 
@@ -49,6 +50,8 @@ class SimWorld:
         self.robot_facts: RobotFacts = robot_facts(scene.robot.name)
         self.perturber = Perturber(scene.perturbation, seed)
         self._steps = 0
+        self._lying: set[str] = set()
+        self._roll_check_every = max(1, round(physics.roll_check_s / physics.dt))
         self._gripper_closed = False
         self._closed = False
         self._p = BulletClient(connection_mode=pybullet.DIRECT)
@@ -201,6 +204,19 @@ class SimWorld:
     def _step(self) -> None:
         self._p.stepSimulation()
         self._steps += 1
+        if self._steps % self._roll_check_every == 0:
+            self._update_rolling()
+
+    def _update_rolling(self) -> None:
+        ph = self.physics
+        for oid, body in self._objects.items():
+            _, (x, y, _, _) = self._p.getBasePositionAndOrientation(body)
+            up_z = 1.0 - 2.0 * (x * x + y * y)  # the object's z . world z, from its quaternion
+            lying = up_z < math.cos(ph.lying_tilt)
+            if lying != (oid in self._lying):
+                rolling = ph.lying_rolling if lying else ph.object.rolling
+                self._p.changeDynamics(body, -1, rollingFriction=rolling)
+                (self._lying.add if lying else self._lying.discard)(oid)
 
     def _command_arm(self, q: FloatArray, v: FloatArray) -> None:
         ph = self.physics

@@ -317,3 +317,11 @@ def test_real_bench_two_instances_h4(tmp_path: Path) -> None:
     again = subprocess.run(cmd, capture_output=True, text=True, timeout=300, check=False)
     assert again.returncode == 0 and "all 2 trials are in" in again.stderr
     assert len(out.read_text().splitlines()) == 2
+
+
+def test_code_version_names_the_commit_or_nothing(tmp_path: Path) -> None:
+    from clients.bench.runner import code_version
+
+    if (Path(__file__).resolve().parents[2] / ".git").exists():
+        assert re.fullmatch(r"[0-9a-f]{12}(-dirty)?", code_version())
+    assert code_version(tmp_path) == ""  # not a checkout

@@ -317,3 +317,47 @@ def test_a_tipped_object_is_a_mismatch_even_where_it_stands() -> None:
     objs[3] = o.model_copy(update={"pose": Pose(xyz=o.pose.xyz, rpy=(0.5 * TILT_TOLERANCE, 0, 0))})
     seen = WorldState(scene=SCENE.model_copy(update={"objects": objs}), q=Q)
     assert mismatches(world, seen) == []
+
+
+class Ring(ScriptedWorld):
+    """object_1 and object_2 block each other whatever is protected; the planner finds
+    no plan while both obstructions are known."""
+
+    def plan(self, req: PlanRequest) -> PlanReply:
+        edges = {(f.args[0], f.args[1]) for f in req.init if f.name == "obstructs"}
+        self.plans.append(req)
+        if ("object_1", "object_2") in edges and ("object_2", "object_1") in edges:
+            return PlanReply(status="unsolvable")
+        # Obstructors first: what blocks a blocker is moved before it.
+        order: list[str] = []
+        todo = sorted({o for o, _ in edges})
+        while todo:
+            ready = [o for o in todo if not any(t == o and b in todo for b, t in edges)]
+            order += ready or todo[:1]
+            todo = [o for o in todo if o not in order]
+        steps = [Action(name=n, args=[o, "table"]) for o in order for n in ("pick", "place")]
+        return PlanReply(status="solved", plan=[*steps, _act("pick", "object_0")])
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        blocker = {"object_0": "object_1", "object_1": "object_2", "object_2": "object_1"}
+        for i, a in enumerate(req.actions):
+            if a.name == "pick" and a.args[0] in blocker:
+                fail = Failure(
+                    action_index=i,
+                    action=a,
+                    reason="obstructed",
+                    obstructors=[blocker[a.args[0]]],
+                    target=a.args[0],
+                )
+                return CheckReply(geometry=super().check(req).geometry[:i], failure=fail)
+        return super().check(req)
+
+
+def test_a_recurring_cycle_resets_instead_of_being_broken_again() -> None:
+    result, events = _run(Ring(), horizon=4, max_resets=2, max_iterations=200)
+    assert result.status == "failed"
+    breaks = [m for k, m in events if k == "replan" and "form a cycle" in m]
+    recurs = [m for k, m in events if k == "replan" and "recur" in m]
+    assert len(recurs) == 2  # each reset spent on the repeat, not on ten more breaks
+    # One break per fresh start, then (resets spent) the remaining breaks.
+    assert len(breaks) == 3 + RunSettings().max_cycle_breaks - 1

@@ -344,3 +344,24 @@ def test_unknown_run_id_raises_key_error(sim: Simulator) -> None:
     assert sim.destroy(RunRef(run_id="x")).ok
     with pytest.raises(KeyError):
         sim.observe(RunRef(run_id="x"))
+
+
+def test_a_lying_cylinder_pushed_stops_rolling_on_the_table() -> None:
+    """Knocked over, a cylinder rolls on a line contact; rolling resistance stops it
+    (without it one rolled 4 m, off the table). Upright ones go without."""
+    scene = load_scene("clutter_table/15/problem_0").model_copy(deep=True)
+    lying = scene.objects[5]
+    lying.pose = Pose(xyz=(0.3, 0.25, 0.011), rpy=(math.pi / 2, 0.0, 0.0))
+    world = SimWorld(scene)
+    try:
+        body = world._objects[lying.id]
+        world._p.resetBaseVelocity(body, [0.0, -0.3, 0.0], [20.0, 0.0, 0.0])
+        for _ in range(world._steps_for(5.0)):
+            world._step()
+        pos, _ = world._p.getBaseVelocity(body)
+        at = world.object_poses()[lying.id].xyz
+        assert world._lying == {lying.id}
+        assert float(np.linalg.norm(pos)) < 1e-3  # at rest
+        assert at[1] > -0.05 and at[2] > 0.0  # still on the table, near where it lay
+    finally:
+        world.close()
