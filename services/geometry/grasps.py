@@ -20,6 +20,11 @@ from services.geometry.transforms import translation
 APPROACH_STANDOFF = 0.08  # m back along the approach for pick pre_q and place post_q
 LIFT_HEIGHT = 0.05  # m straight up for pick post_q and place pre_q
 GRASP_HEIGHT_FRACTION = 0.5  # where along the cylinder's height the tool frame sits
+# Where no side grasp at mid-height has any IK solution (an object at the edge of the
+# arm's reach: the Panda's ends ~0.915 m out at mid-height of these cylinders, and
+# non_monotonic/8_cylinders has slots 0.934 m out), grasps higher up are tried, in
+# this order: the shoulder is above the table, so a higher tool reaches farther.
+FALLBACK_HEIGHT_FRACTIONS = (0.7, 0.9)
 # Tool x points down the cylinder's axis: measured from the home seed, this posture
 # solves about twice as many table-height side grasps on the first IK attempt as the
 # flipped one (x up) on the Panda; on the UR5 it makes 45 of the 75 picks of Clutter

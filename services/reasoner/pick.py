@@ -181,8 +181,13 @@ def bind_pick(
     def grasp_free(q: FloatArray) -> bool:
         return free.is_valid(q, ignore=(obj_id,))
 
-    for order, yaw in enumerate(yaws):
-        tool_in_object = grasps.tool_in_object(shape, yaw, standoff=standoff)
+    heights = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
+    # A higher grasp is tried only while no grasp below it had any IK solution.
+    sweep = [(h, yaw) for h in heights for yaw in yaws]
+    for order, (height, yaw) in enumerate(sweep):
+        if height != heights[0] and solved > 0:
+            break
+        tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
         # a colliding solution is kept to say what is in the way.
@@ -211,7 +216,8 @@ def bind_pick(
     if best is None:
         return ctx.fail(
             "unreachable", obj_id,
-            message=f"no IK solution for any of {len(yaws)} side grasps",
+            message=f"no IK solution for any of {len(yaws)} side grasps at "
+                    f"{len(heights)} heights",
         ), None
     if best.fixed:
         return ctx.fail(

@@ -410,3 +410,17 @@ def test_lying_cylinder_is_grasped_from_above_clear_of_the_table(robot: RobotMod
     assert float(np.linalg.norm(off_axis)) == pytest.approx(grasps.LYING_STANDOFF, abs=1e-3)
     assert place.placement is not None
     assert max(abs(place.placement.rpy[0]), abs(place.placement.rpy[1])) < 1e-6
+
+
+def test_beyond_mid_height_reach_a_higher_grasp_is_tried(robot: RobotModel, clutter: Scene) -> None:
+    """0.93 m out, no side grasp at mid-height has an IK solution on the Panda (its
+    reach there ends ~0.915 m); one higher up the cylinder does."""
+    scene = without(clutter, {o.id for o in clutter.objects if o.id != "object_0"})
+    far = scene.model_copy(deep=True)
+    far.objects[0].pose = Pose(xyz=(0.93, 0.0, far.objects[0].pose.xyz[2]))
+    reply = run(far, robot, act("pick", "object_0"))
+    assert reply.failure is None, reply.failure
+    tool_in_object = pose_to_se3(reply.geometry[0].grasp).inverse()
+    height = far.objects[0].geometry.height  # type: ignore[union-attr]
+    lowest_fallback = (grasps.FALLBACK_HEIGHT_FRACTIONS[0] - 0.5) * height
+    assert tool_in_object.translation[2] > lowest_fallback - 1e-6
