@@ -107,7 +107,8 @@ def _summary(result: RunResult) -> str:
             f"status: {result.status} ({result.message})",
             f"actions ({len(result.actions)}): {', '.join(result.actions)}",
             f"replans: {result.replans}  iterations: {result.iterations}  "
-            f"perturbations: {result.perturbations}  grasp failures: {result.grasp_failures}",
+            f"perturbations: {result.perturbations}  grasp failures: {result.grasp_failures}  "
+            f"mismatches: {result.mismatches}",
             f"time: task planning {t.task_planning_s:.2f} s, reasoning {t.reasoning_s:.2f} s, "
             f"motion planning {t.motion_planning_s:.2f} s, "
             f"execution {t.execution_s:.2f} s (robot), wall {t.wall_s:.2f} s",

@@ -278,6 +278,9 @@ class RunResult(Message):
     iterations: int = 0
     perturbations: int = 0
     grasp_failures: int = 0
+    # Observations that differed from the prediction. In a static scene each one is a
+    # disturbance the robot caused (an object knocked, tipped or dragged).
+    mismatches: int = 0
     timing: Timing = Timing()
 
 

@@ -64,6 +64,7 @@ class TrialRecord(BaseModel):
     iterations: int = 0
     perturbations: int = 0
     grasp_failures: int = 0
+    mismatches: int = 0  # observations that differed from the prediction
     task_planning_s: float = 0.0
     reasoning_s: float = 0.0
     motion_planning_s: float = 0.0
@@ -128,6 +129,7 @@ def record_for(
         iterations=result.iterations,
         perturbations=result.perturbations,
         grasp_failures=result.grasp_failures,
+        mismatches=result.mismatches,
         task_planning_s=t.task_planning_s,
         reasoning_s=t.reasoning_s,
         motion_planning_s=t.motion_planning_s,

@@ -211,6 +211,7 @@ class Run:
         self.iteration = 0
         self.perturbations = 0
         self.grasp_failures = 0
+        self.mismatches = 0
         self._t0 = 0.0
         self._fruitless = 0
 
@@ -426,6 +427,7 @@ class Run:
     def _compare(self, expected: WorldState, seen: WorldState) -> list[str]:
         diff = mismatches(expected, seen, self.settings.tolerance)
         if diff:
+            self.mismatches += 1
             exp_held = expected.held.object_id if expected.held else None
             if exp_held is not None and (seen.held is None or seen.held.object_id != exp_held):
                 self.grasp_failures += 1
@@ -473,6 +475,7 @@ class Run:
             iterations=self.iteration,
             perturbations=self.perturbations,
             grasp_failures=self.grasp_failures,
+            mismatches=self.mismatches,
             timing=self.timing,
         )
         self.emit("run_finished", f"{status}: {message}", result=result.model_dump())

@@ -3,10 +3,15 @@ time parameterisation of the approach, engage and retreat of one action."""
 
 from services.motion_planner.core import MotionStats, plan_motion, plan_motion_with_stats
 from services.motion_planner.rrt import PlanOutcome, plan_path, solve
-from services.motion_planner.timing import segment_duration, time_parameterize
+from services.motion_planner.timing import (
+    blended_parameterize,
+    segment_duration,
+    time_parameterize,
+)
 
 __all__ = [
     "MotionStats",
+    "blended_parameterize",
     "PlanOutcome",
     "plan_motion",
     "plan_motion_with_stats",

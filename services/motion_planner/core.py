@@ -31,6 +31,7 @@ from proto.messages import (
     HeldObject,
     MotionReply,
     MotionRequest,
+    Trajectory,
     WorldState,
 )
 from proto.scene import Box, MovableObject, Pose, Scene
@@ -43,8 +44,13 @@ from services.motion_planner.smoothing import (
     Validity,
     Vector,
     first_invalid_on_segment,
+    path_is_valid,
 )
-from services.motion_planner.timing import segment_duration, time_parameterize
+from services.motion_planner.timing import (
+    blended_parameterize,
+    segment_duration,
+    time_parameterize,
+)
 
 CHECK_STEP = DEFAULT_CHECK_STEP
 # A start this far outside a joint limit is taken as sensor/tracking noise and clamped.
@@ -218,11 +224,30 @@ class _ActionPlanner:
         vmax, amax = self.robot.max_velocity, self.robot.max_acceleration
         reply = MotionReply(
             status="ok",
-            approach=time_parameterize(outcome.path, vmax, amax, scale),
+            approach=self._timed_approach(approach, outcome.path),
             engage=time_parameterize([self.pre, self.q], vmax, amax, scale),
             retreat=time_parameterize([self.q, self.post], vmax, amax, scale),
         )
         return reply, outcome.status
+
+    def _timed_approach(self, seg: _Segment, path: list[Vector]) -> Trajectory:
+        """An empty hand's approach with its corners blended when every sample of the
+        blended motion (and every state between two) is valid; else, and for every
+        carry, stopping at each waypoint, exactly on the checked path.
+
+        Carries keep the exact law: measured, blending one carry of
+        clutter_table/15/problem_5 pivoted the cylinder 7.7 degrees in the hand (2 with
+        stops), and set down past its 8.5-degree tipping angle it fell."""
+        scale = self.request.velocity_scale
+        vmax, amax = self.robot.max_velocity, self.robot.max_acceleration
+        exact = time_parameterize(path, vmax, amax, scale)
+        if len(path) < 3 or seg.carried_axis is not None:
+            return exact
+        blended = blended_parameterize(path, vmax, amax, scale)
+        samples = [np.asarray(q, dtype=np.float64) for q in blended.q]
+        if blended.t[-1] < exact.t[-1] and path_is_valid(self._counted(seg), samples, CHECK_STEP):
+            return blended
+        return exact
 
     def _segments(self) -> tuple[_Segment, _Segment, _Segment]:
         state, g = self.request.state, self.request.geometry

@@ -1,6 +1,9 @@
 """Time parameterisation of piecewise-linear joint paths.
 
-The path is followed exactly, because exactly that path was collision-checked. A
+Two laws. `blended_parameterize` joins the segments with parabolic blends, so the arm
+keeps moving through each corner; it leaves the checked path inside the blends, so the
+motion planner uses it only after checking its samples. `time_parameterize`, the
+fallback and the law of every straight move, follows the path exactly. A
 piecewise-linear path has a direction change at every interior waypoint, so following
 it exactly means coming to rest there; on each straight segment the fastest motion
 within per-joint velocity and acceleration limits is a synchronised trapezoidal (or
@@ -126,3 +129,77 @@ def _positive_vector(name: str, value: ArrayLike, n: int) -> Vector:
     if not np.all(np.isfinite(a)) or np.any(a <= 0):
         raise ValueError(f"{name}: every value must be finite and > 0")
     return a
+
+
+def blended_parameterize(
+    path: Sequence[ArrayLike],
+    max_velocity: ArrayLike,
+    max_acceleration: ArrayLike,
+    velocity_scale: float = 1.0,
+    dt: float = DEFAULT_DT,
+) -> Trajectory:
+    """Samples (t, q) of `path` as linear segments joined by parabolic blends: at rest
+    only at the two ends, every joint within its velocity and acceleration limits.
+
+    Each segment is crossed at the speed of its most constrained joint; at an interior
+    waypoint the velocity changes from one segment's to the next's at the largest
+    acceleration the limits allow, so the motion cuts the corner instead of stopping
+    there (by at most |dv| t_blend / 8 per joint). It leaves the checked path, so the
+    caller checks the samples before using them (`time_parameterize` is exact).
+    """
+    if not path:
+        raise ValueError("path: needs at least one waypoint")
+    pts = [np.asarray(q, dtype=np.float64) for q in path]
+    n = pts[0].size
+    vmax = _positive_vector("max_velocity", max_velocity, n) * velocity_scale
+    amax = _positive_vector("max_acceleration", max_acceleration, n) * velocity_scale**2
+    if not 0 < velocity_scale <= 1:
+        raise ValueError(f"velocity_scale: must be in (0, 1], got {velocity_scale}")
+    # Repeated waypoints carry no motion.
+    vias = [pts[0]]
+    for q in pts[1:]:
+        if q.shape != (n,) or not np.all(np.isfinite(q)):
+            raise ValueError(f"path: expected {n} finite values per waypoint")
+        if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
+            vias.append(q)
+    if len(vias) < 3:
+        return time_parameterize(vias, vmax, amax, 1.0, dt)
+
+    deltas = [b - a for a, b in zip(vias[:-1], vias[1:], strict=True)]
+    durations = np.array([float(np.max(np.abs(d) / vmax)) for d in deltas])
+    zero = np.zeros(n)
+    for _ in range(100):
+        vel = [zero, *(d / T for d, T in zip(deltas, durations, strict=True)), zero]
+        # Blend i sits at via i, between velocity i (incoming) and i + 1 (outgoing).
+        blends = np.array(
+            [float(np.max(np.abs(vel[i + 1] - vel[i]) / amax)) for i in range(len(vias))]
+        )
+        need = 0.5 * (blends[:-1] + blends[1:])
+        if np.all(need <= durations * (1 + 1e-9)):
+            break
+        # Two blends overlap on a segment: cross it slower (smaller velocities, and so
+        # shorter blends at both of its ends).
+        durations = np.where(need > durations, np.maximum(need, durations) * 1.05, durations)
+    else:  # pragma: no cover - the loop converges: slower segments need shorter blends
+        return time_parameterize(vias, vmax, amax, 1.0, dt)
+
+    via_t = np.concatenate([[0.0], np.cumsum(durations)])
+    start, end = -0.5 * blends[0], via_t[-1] + 0.5 * blends[-1]
+
+    def at(t: float) -> Vector:
+        i = int(np.clip(np.searchsorted(via_t, t), 0, len(vias) - 1))
+        # The nearest via whose blend may contain t.
+        for j in (i - 1, i):
+            if 0 <= j < len(vias) and abs(t - via_t[j]) <= 0.5 * blends[j]:
+                u = t - via_t[j] + 0.5 * blends[j]
+                acc = (vel[j + 1] - vel[j]) / blends[j] if blends[j] > 0 else zero
+                return np.asarray(vias[j] + vel[j] * (t - via_t[j]) + 0.5 * acc * u * u)
+        j = int(np.clip(np.searchsorted(via_t, t, side="right") - 1, 0, len(vias) - 2))
+        return np.asarray(vias[j] + vel[j + 1] * (t - via_t[j]))
+
+    total = end - start
+    steps = max(1, math.ceil(total / dt - 1e-9))
+    times = [total * k / steps for k in range(steps + 1)]
+    samples = [at(start + t) for t in times]
+    samples[0], samples[-1] = vias[0], vias[-1]
+    return Trajectory(t=times, q=[q.tolist() for q in samples])

@@ -40,6 +40,7 @@ def test_moved_object_is_detected_and_replanned(tmp_path: Path) -> None:
     assert kinds[first + 1] == "mismatch" and moved in evs[first + 1]["message"]
     assert kinds[first + 2] == "replan" and evs[first + 2]["data"]["reason"] == "mismatch"
     assert "task_plan" in kinds[first + 3 :]  # planned again from what was seen
+    assert out["mismatches"] == kinds.count("mismatch") >= 1
 
 
 def test_noise_under_the_tolerance_does_not_trip(tmp_path: Path) -> None:

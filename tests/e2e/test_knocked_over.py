@@ -118,3 +118,4 @@ def test_static_run_disturbs_nothing_it_sets_down(tmp_path: Path) -> None:
     assert out["status"] == "succeeded", out
     kinds = [json.loads(line)["kind"] for line in events.read_text().splitlines()]
     assert "execution" in kinds and "mismatch" not in kinds
+    assert out["mismatches"] == 0

@@ -14,7 +14,13 @@ from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
 from services.geometry.collision import CollisionWorld
 from services.geometry.robot import load_robot
-from services.motion_planner import plan_motion, plan_motion_with_stats, solve, time_parameterize
+from services.motion_planner import (
+    blended_parameterize,
+    plan_motion,
+    plan_motion_with_stats,
+    solve,
+    time_parameterize,
+)
 from services.motion_planner.rrt import plan_path
 from services.motion_planner.smoothing import (
     drop_redundant_waypoints,
@@ -165,6 +171,27 @@ def test_time_parameterisation_respects_limits_and_starts_and_ends_at_rest(scale
     for w in path:
         assert any(np.array_equal(w, q) for q in np.array(tr.q))
     assert all(t1 > t0 for t0, t1 in zip(tr.t, tr.t[1:], strict=False))
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.4])
+def test_blended_timing_keeps_the_limits_and_does_not_stop_at_corners(scale: float) -> None:
+    rng = np.random.default_rng(7)
+    path = [rng.uniform(-2, 2, N) for _ in range(6)]
+    tr = blended_parameterize(path, VMAX, AMAX, velocity_scale=scale, dt=0.01)
+    v, a = _finite_differences(tr)
+    assert np.all(np.abs(v) <= VMAX * scale * (1 + 1e-9))
+    assert np.all(np.abs(a) <= AMAX * scale**2 * (1 + 1e-6))
+    np.testing.assert_array_equal(tr.q[0], path[0])
+    np.testing.assert_array_equal(tr.q[-1], path[-1])
+    assert all(t1 > t0 for t0, t1 in zip(tr.t, tr.t[1:], strict=False))
+    exact = time_parameterize(path, VMAX, AMAX, velocity_scale=scale)
+    assert tr.duration < 0.95 * exact.duration
+    # It moves through every corner (no stop): the slowest interior sample is not at rest.
+    speeds = np.max(np.abs(v) / (VMAX * scale), axis=1)
+    assert float(np.min(speeds[5:-5])) > 0.01
+    # Two waypoints: one straight move, the same as the exact law.
+    two = blended_parameterize(path[:2], VMAX, AMAX, velocity_scale=scale)
+    assert two.duration == pytest.approx(time_parameterize(path[:2], VMAX, AMAX, scale).duration)
 
 
 def test_trapezoid_and_triangle_durations_and_velocity_scale() -> None:
