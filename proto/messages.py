@@ -196,6 +196,9 @@ class ExecuteRequest(Message):
     approach: Trajectory
     engage: Trajectory
     retreat: Trajectory
+    # False for the first leg of an action executed in two (a carry, then the set-down):
+    # the scene's perturbations come once per action, after its last leg.
+    final: bool = True
 
 
 class ExecuteReply(Message):

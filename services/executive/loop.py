@@ -7,6 +7,7 @@ reports progress through an `EventSink`.
 from __future__ import annotations
 
 import contextlib
+import math
 import threading
 import time
 from collections.abc import Iterator
@@ -16,6 +17,7 @@ from typing import Any, Protocol
 
 from proto.messages import (
     PICK_ACTIONS,
+    PLACE_ACTIONS,
     Ack,
     Action,
     ActionGeometry,
@@ -35,6 +37,7 @@ from proto.messages import (
     RunRef,
     RunResult,
     Timing,
+    Trajectory,
     WorldCreated,
     WorldState,
 )
@@ -48,6 +51,9 @@ from services.executive.state import (
     predicted_world,
     support_of,
 )
+from services.geometry.transforms import axis_tilt
+
+EMPTY_TRAJECTORY = Trajectory(t=[], q=[])
 
 
 class Workers(Protocol):
@@ -89,6 +95,10 @@ class RunSettings:
     # came from one sample of grasps and placements; a different sample often needs
     # none of them.
     max_resets: int = 5
+    # A place is executed in two legs, with a look at the grasp between (see
+    # Run._carry); rebound when the object turned more than this (rad) in the hand.
+    check_grasp_before_release: bool = True
+    grasp_drift_tolerance: float = 0.035
 
 
 class RunFailed(Exception):
@@ -396,33 +406,112 @@ class Run:
             added=[str(f) for f in new],
         )
 
-    def _execute(self, world: WorldState, g: ActionGeometry, m: MotionReply) -> WorldState:
-        """Execute one action, observe, and return the observed world."""
+    def _execute(
+        self, world: WorldState, g: ActionGeometry, m: MotionReply
+    ) -> tuple[WorldState, ActionGeometry]:
+        """Execute one action and observe: the observed world, and the geometry that
+        was executed (a place may be re-bound on the way, see `_carry`)."""
         assert m.approach and m.engage and m.retreat
+        duration = 0.0
+        approach = m.approach
+        if g.action.name in PLACE_ACTIONS and self.settings.check_grasp_before_release:
+            carried = self._carry(g, m)
+            if carried is None:  # the object left the hand on the way
+                return self._observe(), g
+            g, m, approach, duration = carried
+            assert m.engage and m.retreat
         req = ExecuteRequest(
             run_id=self.run_id,
             action=g.action,
             object_id=g.object_id,
             gripper="close" if g.action.name in PICK_ACTIONS else "open",
-            approach=m.approach,
+            approach=approach,
             engage=m.engage,
             retreat=m.retreat,
         )
         reply = self.w.execute(req)
+        duration += reply.duration_s
         self.timing.execution_s += reply.duration_s
         self.actions.append(str(g.action))
         self.emit(
             "execution",
-            f"{g.action} done in {reply.duration_s:.2f} s (robot time)",
+            f"{g.action} done in {duration:.2f} s (robot time)",
             action=str(g.action),
-            duration_s=reply.duration_s,
+            duration_s=duration,
             holding=reply.holding,
         )
         for p in reply.perturbations:
             self.perturbations += 1
             self.emit("perturbation", p)
         self.kb.executed(g.action)
-        return self._observe()
+        return self._observe(), g
+
+    def _carry(
+        self, g: ActionGeometry, m: MotionReply
+    ) -> tuple[ActionGeometry, MotionReply, Trajectory, float] | None:
+        """The first leg of a place: carry the object to above its spot and look at
+        it in the hand before letting go. A cylinder that pivoted in the grip on the way
+        (a few degrees is common) would be set down tilted, and these tip past 8.5
+        degrees; past `grasp_drift_tolerance` the place is bound again for the grasp as
+        it is now, so the hand tilts to stand the object upright.
+
+        Returns the geometry and motion to finish with, the approach still to run
+        (empty unless re-bound) and the carry's duration; None if the object was lost."""
+        assert m.approach
+        carry = ExecuteRequest(
+            run_id=self.run_id,
+            action=g.action,
+            object_id=g.object_id,
+            gripper="close",
+            approach=m.approach,
+            engage=EMPTY_TRAJECTORY,
+            retreat=EMPTY_TRAJECTORY,
+            final=False,
+        )
+        reply = self.w.execute(carry)
+        self.timing.execution_s += reply.duration_s
+        seen = self._observe()
+        if seen.held is None or seen.held.object_id != g.object_id:
+            return None
+        drift = axis_tilt(g.grasp, seen.held.grasp)
+        if drift > self.settings.grasp_drift_tolerance:
+            rebound = self._rebind_place(seen, g, drift)
+            if rebound is not None:
+                g2, m2 = rebound
+                assert m2.approach
+                return g2, m2, m2.approach, reply.duration_s
+        return g, m, EMPTY_TRAJECTORY, reply.duration_s
+
+    def _rebind_place(
+        self, seen: WorldState, g: ActionGeometry, drift: float
+    ) -> tuple[ActionGeometry, MotionReply] | None:
+        req = CheckRequest(
+            state=seen,
+            actions=[g.action],
+            hints=[g],
+            seed=self._seed(2),
+            protected=sorted(self.protected),
+        )
+        with self._timed("reasoning_s"):
+            checked = self.w.check(req)
+        ok = checked.failure is None and bool(checked.geometry)
+        motion = self._motion(seen, checked.geometry[0]) if ok else None
+        good = motion is not None and motion.status == "ok"
+        self.emit(
+            "replan",
+            f"{g.object_id} turned {math.degrees(drift):.1f} degrees in the hand on the way: "
+            + (
+                f"{g.action} bound again for the grasp as it is"
+                if good
+                else "no new binding, set down as planned"
+            ),
+            reason="grasp_drift",
+            added=[],
+        )
+        if not good:
+            return None
+        assert motion is not None
+        return checked.geometry[0], motion
 
     def _compare(self, expected: WorldState, seen: WorldState) -> list[str]:
         diff = mismatches(expected, seen, self.settings.tolerance)
@@ -508,9 +597,9 @@ class Run:
                 self._motion_failed(motion.failure, world)
                 plan = None
                 continue
-            expected = predicted_world(world, g)
-            world = self._execute(world, g, motion)
-            if self._compare(expected, world):
+            before = world
+            world, g = self._execute(world, g, motion)
+            if self._compare(predicted_world(before, g), world):
                 # Algorithm 1, lines 4-7: adopt the perceived state, forget, re-plan.
                 # (The IK cache stays: its hints are re-checked against what was seen.)
                 self.kb.clear()
@@ -553,9 +642,9 @@ class Run:
             if len(motions) < len(checked.geometry):
                 continue
             for g, m in zip(checked.geometry, motions, strict=True):
-                expected = predicted_world(world, g)
-                world = self._execute(world, g, m)
-                if self._compare(expected, world):
+                before = world
+                world, g = self._execute(world, g, m)
+                if self._compare(predicted_world(before, g), world):
                     self._forget()
                     self.replans += 1
                     self.emit(

@@ -378,9 +378,11 @@ class SimWorld:
         notes = []
         if fails:
             notes.append(f"grasp of {request.object_id} failed: {GRASP_FAILURE}")
-        moved = self.perturber.move_after_action(
-            self._p, self.scene, self._objects, [self._robot], held
-        )
+        moved = None
+        if request.final:
+            moved = self.perturber.move_after_action(
+                self._p, self.scene, self._objects, [self._robot], held
+            )
         if moved is not None:
             notes.append(moved.describe())
             for _ in range(self._steps_for(self.physics.settle_s)):

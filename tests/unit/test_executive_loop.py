@@ -6,6 +6,8 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import pytest
+
 from proto.messages import (
     Ack,
     Action,
@@ -100,6 +102,10 @@ class ScriptedWorld:
         return WorldCreated(run_id=req.run_id, q=Q)
 
     def execute(self, req: ExecuteRequest) -> ExecuteReply:
+        # One second of robot time per leg of motion.
+        legs = sum(1 for tr in (req.approach, req.engage, req.retreat) if tr.t)
+        if not req.final:
+            return ExecuteReply(duration_s=float(legs), holding=self.holding)
         self.executed.append(str(req.action))
         if req.gripper == "close":
             self.holding = req.object_id
@@ -109,7 +115,7 @@ class ScriptedWorld:
         if self.bump_after is not None and len(self.executed) == self.bump_after:
             x, y, z = self.poses["object_5"].xyz
             self.poses["object_5"] = Pose(xyz=(x + 0.02, y + 0.02, z))
-        return ExecuteReply(duration_s=3.0, holding=self.holding)
+        return ExecuteReply(duration_s=float(legs), holding=self.holding)
 
     def observe(self, req: RunRef) -> Observation:
         return Observation(objects=dict(self.poses), q=Q, holding=self.holding)
@@ -361,3 +367,51 @@ def test_a_recurring_cycle_resets_instead_of_being_broken_again() -> None:
     assert len(recurs) == 2  # each reset spent on the repeat, not on ten more breaks
     # One break per fresh start, then (resets spent) the remaining breaks.
     assert len(breaks) == 3 + RunSettings().max_cycle_breaks - 1
+
+
+class TurnsInTheHand(ScriptedWorld):
+    """Whatever is carried turns 5 degrees in the grip on the way to its spot."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.checks: list[CheckRequest] = []
+        self.carrying = False
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        self.checks.append(req)
+        return super().check(req)
+
+    def execute(self, req: ExecuteRequest) -> ExecuteReply:
+        self.carrying = not req.final
+        return super().execute(req)
+
+    def observe(self, req: RunRef) -> Observation:
+        obs = super().observe(req)
+        if self.carrying:
+            return obs.model_copy(update={"grasp": Pose(rpy=(math.radians(5), 0.0, 0.0))})
+        return obs
+
+
+def test_a_grasp_turned_on_the_way_is_set_down_by_a_new_binding() -> None:
+    world = TurnsInTheHand()
+    result, events = _run(world, horizon=4)
+    assert result.status == "succeeded"
+    drift = [m for k, m in events if k == "replan" and "turned 5.0 degrees" in m]
+    assert len(drift) == 1 and "bound again" in drift[0]
+    # The place was checked again alone, from the world as seen mid-carry, with the
+    # first binding as its hint.
+    again = [c for c in world.checks if [str(a) for a in c.actions] == ["place(object_1, table)"]]
+    assert again and again[-1].state.held is not None and again[-1].hints
+    assert again[-1].state.held.grasp.rpy[0] == pytest.approx(math.radians(5))
+    assert result.actions == [
+        "pick(object_1, table)",
+        "place(object_1, table)",
+        "pick(object_0, table)",
+    ]
+
+
+def test_a_steady_grasp_is_set_down_as_planned() -> None:
+    world = TurnsInTheHand()
+    result, events = _run(world, horizon=4, grasp_drift_tolerance=0.2)
+    assert result.status == "succeeded"
+    assert not [m for k, m in events if k == "replan" and "in the hand" in m]

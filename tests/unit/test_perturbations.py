@@ -200,3 +200,11 @@ def test_region_model_without_a_region_is_rejected() -> None:
     model = PerturbationModel(move_prob=0.1, move=MoveModel(kind="uniform_region"))
     with pytest.raises(ValueError, match="perturbation.move.region"):
         Perturber(model, seed=0)
+
+
+def test_perturbations_come_after_an_actions_last_leg_only(sim: Simulator) -> None:
+    scene = with_model(lone_cylinder_scene(), move_prob=1.0)
+    sim.create(CreateWorld(run_id="l", scene=scene))
+    first_leg = request("l", "open").model_copy(update={"final": False})
+    assert sim.execute(first_leg).perturbations == []
+    assert len(sim.execute(request("l", "open")).perturbations) == 1
