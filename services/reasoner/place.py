@@ -240,6 +240,19 @@ def bind_place(
     shape = obj.geometry
     others = predicted.others(obj_id)
     spots, crowding = candidate_spots(ctx, support, shape, others)
+    # A hint that no longer fits as it is (the object turned in the hand, or a
+    # configuration is now blocked) still names a good spot: it is tried first, so a
+    # set-down bound again mid-carry stays where the hand already is.
+    for hint in ctx.hints:
+        if (
+            hint.action == ctx.action
+            and hint.object_id == obj_id
+            and hint.placement is not None
+            and support.slot_pose is None
+            and _spot_free(ctx, hint.placement, shape, others)
+        ):
+            spots.insert(0, np.array(hint.placement.xyz[:2], dtype=np.float64))
+            break
     if not spots:
         return ctx.fail(
             "no_placement", support.id, crowding,

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pinocchio as pin
 import pytest
 
 from proto.messages import Action, ActionGeometry, CheckReply, CheckRequest, HeldObject, WorldState
@@ -13,7 +14,7 @@ from services.common.scenarios import load_scene
 from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
 from services.geometry.robot import RobotModel, load_robot
-from services.geometry.transforms import pose_to_se3
+from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.reasoner.core import check
 
 CLUTTER = "clutter_table/15/problem_0"
@@ -424,3 +425,25 @@ def test_beyond_mid_height_reach_a_higher_grasp_is_tried(robot: RobotModel, clut
     height = far.objects[0].geometry.height  # type: ignore[union-attr]
     lowest_fallback = (grasps.FALLBACK_HEIGHT_FRACTIONS[0] - 0.5) * height
     assert tool_in_object.translation[2] > lowest_fallback - 1e-6
+
+
+def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
+    robot: RobotModel, clutter: Scene
+) -> None:
+    """Mid-carry the object turned in the hand: the cached placement no longer fits the
+    grasp, but its spot is tried first, so the hand need not go elsewhere."""
+    reply = run(clutter, robot, act("pick", "object_11"), act("place", "object_11"))
+    assert reply.failure is None, reply.failure
+    pick, place = reply.geometry
+    assert place.placement is not None
+    tip = pin.SE3(pin.utils.rpyToMatrix(0.0, 0.09, 0.0), np.zeros(3))
+    turned = pose_to_se3(pick.grasp) * tip
+    held = HeldObject(object_id="object_11", grasp=se3_to_pose(turned))
+    state = WorldState(scene=clutter, q=place.pre_q, held=held)
+    again = check(CheckRequest(state=state, actions=[act("place", "object_11")], hints=[place]))
+    assert again.failure is None, again.failure
+    assert again.cache_hits == 0  # not reused as it was: the grasp differs
+    new = again.geometry[0]
+    assert new.placement is not None
+    assert new.placement.xyz[:2] == pytest.approx(place.placement.xyz[:2], abs=1e-9)
+    assert new.grasp == held.grasp
