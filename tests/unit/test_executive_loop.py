@@ -215,7 +215,7 @@ def test_mismatch_tolerance_separates_noise_from_moves() -> None:
 
 def test_knowledge_tracks_picks_and_breaks_cycles() -> None:
     from proto.messages import Fact, WorldState
-    from services.executive.loop import Knowledge
+    from services.executive.knowledge import Knowledge
 
     kb = Knowledge()
     world = WorldState(scene=SCENE, q=Q)

@@ -1,0 +1,96 @@
+"""The knowledge base of the RH-TAMP loop: failure predicates learned from the
+reasoner and the motion planner, kept true as actions execute."""
+
+from __future__ import annotations
+
+from proto.messages import Action, Fact, Failure, WorldState
+from services.executive.state import support_of
+
+
+class Knowledge:
+    """The knowledge base of failure predicates, kept true as actions execute."""
+
+    def __init__(self) -> None:
+        self._facts: dict[str, Fact] = {}
+
+    @property
+    def facts(self) -> list[Fact]:
+        return list(self._facts.values())
+
+    def clear(self) -> None:
+        self._facts.clear()
+
+    def learn(
+        self, failure: Failure, world: WorldState, holding_now: bool = False
+    ) -> list[Fact]:
+        """obstructs(o, target) for each obstructor; and where an obstructor stands on a
+        slot and blocks an object, leaveClear(slot, target): that slot must stay empty
+        until the target has been lifted (the paper's section 5.1.1), or the planner would
+        put the obstructor straight back.
+
+        `holding_now`: the robot holds an object in the state the task is re-planned
+        from."""
+        objects = {o.id: o for o in world.scene.objects}
+        slots = {sl.id for s in world.scene.surfaces for sl in s.slots}
+        surfaces = {s.id for s in world.scene.surfaces}
+        open_surface = failure.target in surfaces and failure.target not in slots
+        new: list[Fact] = []
+        if open_surface and (failure.reason == "no_placement" or holding_now):
+            # obstructs(o, table) forbids every place on the table until o is picked.
+            # For a crowded table, picking o needs a place; with an object in the hand,
+            # o cannot be picked before it is put down: dead ends both. The placement
+            # is drawn afresh on the retry instead.
+            return new
+        for o in failure.obstructors:
+            if o == failure.target:
+                continue
+            facts = [Fact(name="obstructs", args=[o, failure.target])]
+            where = support_of(world.scene, objects[o].pose) if o in objects else None
+            if failure.target in objects and where in slots:
+                facts.append(Fact(name="leaveClear", args=[str(where), failure.target]))
+            for f in facts:
+                if str(f) not in self._facts:
+                    self._facts[str(f)] = f
+                    new.append(f)
+        return new
+
+    def break_cycles(self) -> set[str]:
+        """Forget obstructions that block each other in a cycle (a obstructs b, b
+        obstructs a: no plan can start), returning the objects caught in them. Each
+        came from one least-blocked grasp; re-checked with these objects protected,
+        the reasoner looks for grasps blocked by others instead."""
+        edges: dict[str, set[str]] = {}
+        for f in self._facts.values():
+            if f.name == "obstructs":
+                edges.setdefault(f.args[0], set()).add(f.args[1])
+        caught = {n for n in edges if _reaches(edges, n, n)}
+        self._facts = {
+            k: f
+            for k, f in self._facts.items()
+            if not (f.name == "obstructs" and f.args[0] in caught and f.args[1] in caught)
+        }
+        return caught
+
+    def executed(self, action: Action) -> None:
+        # pick(a, _) negates obstructs(a, *) (the domain's effect); keep the KB in step
+        # so a later re-plan does not move `a` again for a blockage it no longer causes.
+        if action.name in ("pick", "unstack"):
+            moved = action.args[0]
+            self._facts = {
+                k: f
+                for k, f in self._facts.items()
+                if not (f.name in ("obstructs", "leaveClear") and f.args[0] == moved)
+            }
+
+
+def _reaches(edges: dict[str, set[str]], start: str, goal: str) -> bool:
+    seen: set[str] = set()
+    todo = list(edges.get(start, ()))
+    while todo:
+        n = todo.pop()
+        if n == goal:
+            return True
+        if n not in seen:
+            seen.add(n)
+            todo.extend(edges.get(n, ()))
+    return False
