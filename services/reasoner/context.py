@@ -29,6 +29,14 @@ class ReasonerOptions:
     # A spot whose nearest neighbour is farther than this is as good as any other
     # such spot; closer ones rank by their distance to the clutter.
     open_space: float = 0.15
+    # Among spots equally open, the nearer to where the object was picked the better:
+    # a carry costs robot time (and a long one lets the object turn in the grip).
+    # Per metre of carry, in metres of open space: 20 cm farther weighs as 1 cm less
+    # open, so it mostly breaks ties among spots at `open_space`.
+    carry_weight: float = 0.05
+    # ...but not nearer than this (m): an object moved out of the way is not put back
+    # where it stood in the way.
+    min_carry: float = 0.10
     # Yaws of one spot are tried in order of preference; after this many IK failures
     # the spot is abandoned (the remaining yaws face away from the robot).
     spot_ik_failures: int = 12

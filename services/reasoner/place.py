@@ -66,13 +66,18 @@ def _gaps(xy: np.ndarray, radius: float, others: list[MovableObject]) -> np.ndar
 
 
 def candidate_spots(
-    ctx: BindContext, support: Support, shape: Box | Cylinder, others: list[MovableObject]
+    ctx: BindContext,
+    support: Support,
+    shape: Box | Cylinder,
+    others: list[MovableObject],
+    near: tuple[float, float] | None = None,
 ) -> tuple[list[np.ndarray], list[str]]:
     """Spots (x, y) to try, best first, and the objects that leave none when empty.
 
     A spot keeps `placement_clearance` from every other object; among those, spots
     far from the clutter come first (up to `open_space`), so the placed object does
-    not become the next obstruction.
+    not become the next obstruction, and then those near `near` (where the object was
+    picked), so the carry is short.
     """
     opts = ctx.options
     radius = footprint_radius(shape)
@@ -88,6 +93,8 @@ def candidate_spots(
         )
     gaps = _gaps(xy, radius, others)
     free = gaps >= opts.placement_clearance
+    if near is not None and support.slot_pose is None:
+        free &= np.linalg.norm(xy - np.asarray(near), axis=1) >= opts.min_carry
     if ctx.avoid and support.slot_pose is None:
         d = np.linalg.norm(xy[:, None, :] - np.array(ctx.avoid)[None, :, :], axis=2)
         free &= np.min(d, axis=1) >= opts.avoid_radius
@@ -102,6 +109,8 @@ def candidate_spots(
         return [], blockers
     idx = np.flatnonzero(free)
     score = np.minimum(gaps[idx], opts.open_space)
+    if near is not None:
+        score = score - opts.carry_weight * np.linalg.norm(xy[idx] - np.asarray(near), axis=1)
     if ctx.corridor_to is not None:
         # The arm reaches the goal's object over the strip from its base to it; a
         # spot there would make the placed object the next obstruction.
@@ -239,7 +248,8 @@ def bind_place(
 
     shape = obj.geometry
     others = predicted.others(obj_id)
-    spots, crowding = candidate_spots(ctx, support, shape, others)
+    near = (float(obj.pose.xyz[0]), float(obj.pose.xyz[1]))
+    spots, crowding = candidate_spots(ctx, support, shape, others, near)
     # A hint that no longer fits as it is (the object turned in the hand, or a
     # configuration is now blocked) still names a good spot: it is tried first, so a
     # set-down bound again mid-carry stays where the hand already is.

@@ -447,3 +447,28 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
     assert new.placement is not None
     assert new.placement.xyz[:2] == pytest.approx(place.placement.xyz[:2], abs=1e-9)
     assert new.grasp == held.grasp
+
+
+def test_an_object_is_set_down_near_where_it_was_picked_but_out_of_its_old_spot(
+    robot: RobotModel, clutter: Scene
+) -> None:
+    from services.reasoner.context import ReasonerOptions
+
+    scene = without(clutter, {o.id for o in clutter.objects} - {"object_0", "object_11"})
+    src = scene.object("object_11").pose.xyz
+    opts = ReasonerOptions()
+    for seed in range(3):
+        reply = check(
+            CheckRequest(
+                state=home_state(scene, robot),
+                actions=[act("pick", "object_11"), act("place", "object_11")],
+                seed=seed,
+            ),
+            opts,
+        )
+        assert reply.failure is None, reply.failure
+        placement = reply.geometry[1].placement
+        assert placement is not None
+        carry = math.dist(placement.xyz[:2], src[:2])
+        # The table is open all around: the nearest open spot, not a random one.
+        assert opts.min_carry <= carry < opts.min_carry + 0.05
