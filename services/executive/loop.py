@@ -553,14 +553,26 @@ class Run:
                 continue
             for g, m in zip(checked.geometry, motions, strict=True):
                 before = world
-                world, g = self._execute(world, g, m)
-                if self._compare(predicted_world(before, g), world):
+                world, done = self._execute(world, g, m)
+                if self._compare(predicted_world(before, done), world):
                     self._forget()
                     self.replans += 1
                     self.emit(
                         "replan",
                         "unexpected change: restarting from scratch",
                         reason="mismatch",
+                        added=[],
+                    )
+                    break
+                if done is not g:
+                    # The set-down was bound again mid-carry (see _carry): the arm ends
+                    # elsewhere than the motions planned ahead start from.
+                    self._forget()
+                    self.replans += 1
+                    self.emit(
+                        "replan",
+                        f"{done.action} was bound again on the way: restarting from scratch",
+                        reason="grasp_drift",
                         added=[],
                     )
                     break

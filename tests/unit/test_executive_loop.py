@@ -415,3 +415,10 @@ def test_a_steady_grasp_is_set_down_as_planned() -> None:
     result, events = _run(world, horizon=4, grasp_drift_tolerance=0.2)
     assert result.status == "succeeded"
     assert not [m for k, m in events if k == "replan" and "in the hand" in m]
+
+
+def test_baseline_restarts_when_a_set_down_was_bound_again() -> None:
+    """The motions planned ahead start where the first binding left the arm."""
+    result, events = _run(TurnsInTheHand(), baseline=True)
+    assert result.status == "succeeded"
+    assert any(k == "replan" and "bound again on the way" in m for k, m in events)
