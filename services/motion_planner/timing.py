@@ -151,15 +151,16 @@ def blended_parameterize(
         raise ValueError("path: needs at least one waypoint")
     pts = [np.asarray(q, dtype=np.float64) for q in path]
     n = pts[0].size
-    vmax = _positive_vector("max_velocity", max_velocity, n) * velocity_scale
-    amax = _positive_vector("max_acceleration", max_acceleration, n) * velocity_scale**2
     if not 0 < velocity_scale <= 1:
         raise ValueError(f"velocity_scale: must be in (0, 1], got {velocity_scale}")
+    vmax = _positive_vector("max_velocity", max_velocity, n) * velocity_scale
+    amax = _positive_vector("max_acceleration", max_acceleration, n) * velocity_scale**2
+    for k, q in enumerate(pts):
+        if q.shape != (n,) or not np.all(np.isfinite(q)):
+            raise ValueError(f"path[{k}]: expected {n} finite values, got shape {q.shape}")
     # Repeated waypoints carry no motion.
     vias = [pts[0]]
     for q in pts[1:]:
-        if q.shape != (n,) or not np.all(np.isfinite(q)):
-            raise ValueError(f"path: expected {n} finite values per waypoint")
         if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
             vias.append(q)
     if len(vias) < 3:

@@ -213,6 +213,10 @@ def test_bad_timing_input_names_the_field() -> None:
         time_parameterize([np.zeros(N)], VMAX, -AMAX)
     with pytest.raises(ValueError, match=r"path\[1\]"):
         time_parameterize([np.zeros(N), np.zeros(3)], VMAX, AMAX)
+    with pytest.raises(ValueError, match=r"path\[2\]"):
+        blended_parameterize([np.zeros(N), np.ones(N), np.full(N, np.nan)], VMAX, AMAX)
+    with pytest.raises(ValueError, match="velocity_scale"):
+        blended_parameterize([np.zeros(N), np.ones(N)], VMAX, AMAX, velocity_scale=2.0)
 
 
 # --------------------------------------------------- the real Panda and scene
