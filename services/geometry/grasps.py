@@ -58,12 +58,15 @@ def tool_in_object(
     yaw: float,
     height_fraction: float = GRASP_HEIGHT_FRACTION,
     standoff: float = 0.0,
+    pitch: float = 0.0,
 ) -> pin.SE3:
     """The tool pose in the object frame for a side grasp from direction `yaw`.
 
     `yaw` is the direction (about the object's z axis, in its frame) the hand comes
     from: the tool sits on the axis, or `standoff` back from it, and its z points back
-    towards the axis, i.e. along -(cos yaw, sin yaw, 0).
+    towards the axis, i.e. along -(cos yaw, sin yaw, 0). A `pitch` (rad) > 0 tilts the
+    approach down by that much, the hand coming from above the side: the fingers still
+    close level, across the axis, and the pads still hold it along a line.
     """
     if not 0.0 <= height_fraction <= 1.0:
         raise ValueError(f"height_fraction: must be in [0, 1], got {height_fraction}")
@@ -74,7 +77,11 @@ def tool_in_object(
     y_axis = np.cross(approach, x_axis)
     rotation = np.column_stack([x_axis, y_axis, approach])
     position = np.array([0.0, 0.0, (height_fraction - 0.5) * cylinder.height]) - standoff * approach
-    return pin.SE3(rotation, position)
+    level = pin.SE3(rotation, position)
+    if pitch == 0.0:
+        return level
+    # About the closing axis (tool y), the approach turning downwards.
+    return level * pin.SE3(pin.utils.rpyToMatrix(0.0, pitch, 0.0), np.zeros(3))
 
 
 def axis_tilt_from_vertical(rotation: np.ndarray) -> float:

@@ -183,11 +183,11 @@ def bind_pick(
 
     heights = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
     # A higher grasp is tried only while no grasp below it had any IK solution.
-    sweep = [(h, yaw) for h in heights for yaw in yaws]
-    for order, (height, yaw) in enumerate(sweep):
+    sweep = [(h, p, yaw) for h in heights for p in opts.grasp_pitches for yaw in yaws]
+    for order, (height, pitch, yaw) in enumerate(sweep):
         if height != heights[0] and solved > 0:
             break
-        tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff)
+        tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
         # a colliding solution is kept to say what is in the way.

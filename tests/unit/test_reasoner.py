@@ -472,3 +472,20 @@ def test_an_object_is_set_down_near_where_it_was_picked_but_out_of_its_old_spot(
         carry = math.dist(placement.xyz[:2], src[:2])
         # The table is open all around: the nearest open spot, not a random one.
         assert opts.min_carry <= carry < opts.min_carry + 0.05
+
+
+def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
+    """An option beyond the paper's level grasps: with approaches pitched down 35
+    degrees as well, a target boxed in at the level is reached from above the side."""
+    from services.reasoner.context import ReasonerOptions
+
+    scene = load_scene("clutter_table/20/problem_6")
+    pick = act("pick", "object_0")
+    level = check(CheckRequest(state=home_state(scene, robot), actions=[pick], seed=0))
+    assert level.failure is not None and level.failure.reason == "obstructed"
+    opts = ReasonerOptions(grasp_pitches=(0.0, math.radians(35)))
+    pitched = check(CheckRequest(state=home_state(scene, robot), actions=[pick], seed=0), opts)
+    assert pitched.failure is None, pitched.failure
+    g = pitched.geometry[0]
+    tool = pose_to_se3(scene.object("object_0").pose) * pose_to_se3(g.grasp).inverse()
+    assert tool.rotation[2, 2] == pytest.approx(-math.sin(math.radians(35)), abs=1e-6)
