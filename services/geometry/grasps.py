@@ -33,12 +33,14 @@ TOOL_X_ALONG_AXIS = -1.0
 # A cylinder whose axis is this far (rad) from vertical lies on its side (one knocked
 # over). Its side grasps around the axis include the ones from above; with the tool on
 # the axis, a 0.015 m radius puts the fingertips into the table (the Panda's reach
-# ~0.012 m past its tool frame), so the tool stops this far back along the approach.
-# The pads are parallel, so they still close on the widest points, at the axis
-# height, while it stays within their half-length (~0.009 m). The grasp is the same
-# transform as an upright side grasp: the object is set down upright (righted).
+# ~0.012 m past its tool frame, the 2F-85-like pads' 0.019 m), so the tool stops back
+# along the approach: the first of these that clears the table. The pads are
+# parallel, so they still close on the widest points, at the axis height, while it
+# stays within their half-length (Panda ~0.009 m, UR5 gripper 0.019 m). The grasp is
+# the same transform as an upright side grasp: the object is set down upright.
 LYING_TILT = 1.0
-LYING_STANDOFF = 0.006
+LYING_STANDOFFS = (0.006, 0.012)
+LYING_STANDOFF = LYING_STANDOFFS[0]
 
 
 def side_grasp_yaws(start: float, count: int) -> list[float]:
@@ -89,9 +91,10 @@ def axis_tilt_from_vertical(rotation: np.ndarray) -> float:
     return float(math.acos(max(-1.0, min(1.0, float(rotation[2, 2])))))
 
 
-def standoff_for(rotation: np.ndarray) -> float:
-    """How far back from the axis side grasps of a cylinder so oriented stop."""
-    return LYING_STANDOFF if axis_tilt_from_vertical(rotation) > LYING_TILT else 0.0
+def standoffs_for(rotation: np.ndarray) -> tuple[float, ...]:
+    """How far back from the axis side grasps of a cylinder so oriented stop, in the
+    order to try them."""
+    return LYING_STANDOFFS if axis_tilt_from_vertical(rotation) > LYING_TILT else (0.0,)
 
 
 def grasp_of(tool_pose_in_object: pin.SE3) -> pin.SE3:

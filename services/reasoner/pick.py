@@ -170,7 +170,7 @@ def bind_pick(
         )
 
     object_frame = pose_to_se3(obj.pose)
-    standoff = grasps.standoff_for(object_frame.rotation)
+    standoffs = grasps.standoffs_for(object_frame.rotation)
     object_ids = {o.id for o in predicted.scene.objects}
     yaws = grasps.side_grasp_yaws(grasps.random_yaw_start(ctx.rng), ctx.max_grasps)
     holding: CollisionWorld | None = None
@@ -183,8 +183,14 @@ def bind_pick(
 
     heights = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
     # A higher grasp is tried only while no grasp below it had any IK solution.
-    sweep = [(h, p, yaw) for h in heights for p in opts.grasp_pitches for yaw in yaws]
-    for order, (height, pitch, yaw) in enumerate(sweep):
+    sweep = [
+        (h, s, p, yaw)
+        for h in heights
+        for s in standoffs
+        for p in opts.grasp_pitches
+        for yaw in yaws
+    ]
+    for order, (height, standoff, pitch, yaw) in enumerate(sweep):
         if height != heights[0] and solved > 0:
             break
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)

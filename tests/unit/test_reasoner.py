@@ -397,8 +397,8 @@ def test_lying_cylinder_is_grasped_from_above_clear_of_the_table(robot: RobotMod
     scene = load_scene("tests/e2e/scenes/knocked_over.yaml")
     lying = next(o for o in scene.objects if o.id == "object_0")
     frame = pose_to_se3(lying.pose)
-    assert grasps.standoff_for(frame.rotation) == grasps.LYING_STANDOFF
-    assert grasps.standoff_for(pose_to_se3(Pose()).rotation) == 0.0
+    assert grasps.standoffs_for(frame.rotation) == grasps.LYING_STANDOFFS
+    assert grasps.standoffs_for(pose_to_se3(Pose()).rotation) == (0.0,)
 
     reply = run(scene, robot, act("pick", "object_0"), act("place", "object_0"))
     assert reply.failure is None, reply.failure
@@ -489,3 +489,19 @@ def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
     g = pitched.geometry[0]
     tool = pose_to_se3(scene.object("object_0").pose) * pose_to_se3(g.grasp).inverse()
     assert tool.rotation[2, 2] == pytest.approx(-math.sin(math.radians(35)), abs=1e-6)
+
+
+def test_the_ur5_gripper_grasps_a_lying_cylinder_from_farther_back() -> None:
+    """Its pads reach 0.019 m past the tool frame: the Panda's 6 mm stand-off puts
+    them into the table, the next one clears it."""
+    scene = load_scene("tests/e2e/scenes/knocked_over.yaml")
+    scene = scene.model_copy(update={"robot": scene.robot.model_copy(update={"name": "ur5"})})
+    ur5 = load_robot("ur5")
+    reply = run(scene, ur5, act("pick", "object_0"))
+    assert reply.failure is None, reply.failure
+    frame = pose_to_se3(scene.object("object_0").pose)
+    tool = frame * pose_to_se3(reply.geometry[0].grasp).inverse()
+    off = tool.translation - frame.translation
+    axis = frame.rotation[:, 2]
+    off_axis = off - (off @ axis) * axis
+    assert float(np.linalg.norm(off_axis)) == pytest.approx(grasps.LYING_STANDOFFS[1], abs=1e-3)
