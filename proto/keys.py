@@ -66,7 +66,10 @@ METHODS: dict[str, dict[str, Method]] = {
     },
     "reasoner": {
         "ping": _ping("reasoner"),
-        "check": Method("reasoner", "check", CheckRequest, CheckReply, 120.0),
+        # A whole-plan check (h = inf) of a 30-40 object table, with its placements
+        # redrawn, took over 120 s on 2 shared cores (clutter_table/30/problem_0, Panda):
+        # the call may take as long as a trial may.
+        "check": Method("reasoner", "check", CheckRequest, CheckReply, 600.0),
     },
     "motion_planner": {
         "ping": _ping("motion_planner"),
