@@ -277,13 +277,15 @@ class Run:
         )
         self._forget()
 
-    def _forget(self) -> None:
-        """Drop the knowledge base and what was derived with it."""
+    def _forget(self, keep_cache: bool = False) -> None:
+        """Drop the knowledge base and what was derived with it (the IK cache too,
+        unless kept: its hints are re-checked against the world anyway)."""
         self.kb.clear()
         self.protected.clear()
         self._cycle_breaks = 0
         self._broken.clear()
-        self.cache.clear()
+        if not keep_cache:
+            self.cache.clear()
 
     def _motion_failed(self, failure: Failure, world: WorldState) -> None:
         # The cached binding is the one that has no path: re-used, it would fail the
@@ -511,11 +513,7 @@ class Run:
             world, g = self._execute(world, g, motion)
             if self._compare(predicted_world(before, g), world):
                 # Algorithm 1, lines 4-7: adopt the perceived state, forget, re-plan.
-                # (The IK cache stays: its hints are re-checked against what was seen.)
-                self.kb.clear()
-                self.protected.clear()
-                self._cycle_breaks = 0
-                self._broken.clear()
+                self._forget(keep_cache=True)
                 self.replans += 1
                 plan = None
                 self.emit(

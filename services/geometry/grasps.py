@@ -40,7 +40,6 @@ TOOL_X_ALONG_AXIS = -1.0
 # the same transform as an upright side grasp: the object is set down upright.
 LYING_TILT = 1.0
 LYING_STANDOFFS = (0.006, 0.012)
-LYING_STANDOFF = LYING_STANDOFFS[0]
 
 
 def side_grasp_yaws(start: float, count: int) -> list[float]:

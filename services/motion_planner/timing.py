@@ -52,21 +52,7 @@ def time_parameterize(
     `velocity_scale` scales the velocity limits by k and the acceleration limits by k^2:
     the same motion played 1/k times slower.
     """
-    if not path:
-        raise ValueError("path: needs at least one waypoint")
-    pts = [np.asarray(q, dtype=np.float64) for q in path]
-    n = pts[0].size
-    vmax = _positive_vector("max_velocity", max_velocity, n)
-    amax = _positive_vector("max_acceleration", max_acceleration, n)
-    for k, q in enumerate(pts):
-        if q.shape != (n,) or not np.all(np.isfinite(q)):
-            raise ValueError(f"path[{k}]: expected {n} finite values, got shape {q.shape}")
-    if not 0 < velocity_scale <= 1:
-        raise ValueError(f"velocity_scale: must be in (0, 1], got {velocity_scale}")
-    if not dt > 0:
-        raise ValueError(f"dt: must be > 0, got {dt}")
-    vmax = vmax * velocity_scale
-    amax = amax * velocity_scale**2
+    pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
 
     times = [0.0]
     samples = [pts[0]]
@@ -122,6 +108,31 @@ class _Profile:
         return 1.0 - 0.5 * self.a * rest * rest
 
 
+def _checked(
+    path: Sequence[ArrayLike],
+    max_velocity: ArrayLike,
+    max_acceleration: ArrayLike,
+    velocity_scale: float,
+    dt: float,
+) -> tuple[list[Vector], Vector, Vector]:
+    """The waypoints as arrays and the limits scaled (velocity by k, acceleration by
+    k^2), or a ValueError naming the bad argument."""
+    if not path:
+        raise ValueError("path: needs at least one waypoint")
+    pts = [np.asarray(q, dtype=np.float64) for q in path]
+    n = pts[0].size
+    vmax = _positive_vector("max_velocity", max_velocity, n)
+    amax = _positive_vector("max_acceleration", max_acceleration, n)
+    for k, q in enumerate(pts):
+        if q.shape != (n,) or not np.all(np.isfinite(q)):
+            raise ValueError(f"path[{k}]: expected {n} finite values, got shape {q.shape}")
+    if not 0 < velocity_scale <= 1:
+        raise ValueError(f"velocity_scale: must be in (0, 1], got {velocity_scale}")
+    if not dt > 0:
+        raise ValueError(f"dt: must be > 0, got {dt}")
+    return pts, vmax * velocity_scale, amax * velocity_scale**2
+
+
 def _positive_vector(name: str, value: ArrayLike, n: int) -> Vector:
     a = np.asarray(value, dtype=np.float64)
     if a.shape != (n,):
@@ -147,17 +158,8 @@ def blended_parameterize(
     there (by at most |dv| t_blend / 8 per joint). It leaves the checked path, so the
     caller checks the samples before using them (`time_parameterize` is exact).
     """
-    if not path:
-        raise ValueError("path: needs at least one waypoint")
-    pts = [np.asarray(q, dtype=np.float64) for q in path]
+    pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
     n = pts[0].size
-    if not 0 < velocity_scale <= 1:
-        raise ValueError(f"velocity_scale: must be in (0, 1], got {velocity_scale}")
-    vmax = _positive_vector("max_velocity", max_velocity, n) * velocity_scale
-    amax = _positive_vector("max_acceleration", max_acceleration, n) * velocity_scale**2
-    for k, q in enumerate(pts):
-        if q.shape != (n,) or not np.all(np.isfinite(q)):
-            raise ValueError(f"path[{k}]: expected {n} finite values, got shape {q.shape}")
     # Repeated waypoints carry no motion.
     vias = [pts[0]]
     for q in pts[1:]:

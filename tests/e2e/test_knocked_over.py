@@ -5,10 +5,7 @@ run in which every released object stays where it was set down."""
 
 from __future__ import annotations
 
-import json
 import math
-import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -30,6 +27,7 @@ from services.geometry.transforms import axis_tilt
 from services.motion_planner.core import plan_motion
 from services.reasoner.core import check
 from services.simulator import Simulator
+from tests.e2e.test_changing import _solve
 
 SCENE = "tests/e2e/scenes/knocked_over.yaml"
 UPRIGHT = Pose()
@@ -93,29 +91,8 @@ def test_static_run_disturbs_nothing_it_sets_down(tmp_path: Path) -> None:
     one pad as the hand opened (an anchored contact) and the retreat tipped it 27
     degrees; the hand then caught it instead of the goal object. In a static scene
     any mismatch means the robot disturbed something."""
-    events = tmp_path / "events.jsonl"
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "clients.cli",
-            "solve",
-            "clutter_table/15/problem_5",
-            "--robot",
-            "panda",
-            "--horizon",
-            "6",
-            "--events",
-            str(events),
-            "--json",
-        ],
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    out, evs = _solve(tmp_path, "clutter_table/15/problem_5", "--robot", "panda", "--horizon", "6")
     assert out["status"] == "succeeded", out
-    kinds = [json.loads(line)["kind"] for line in events.read_text().splitlines()]
+    kinds = [e["kind"] for e in evs]
     assert "execution" in kinds and "mismatch" not in kinds
     assert out["mismatches"] == 0

@@ -152,25 +152,34 @@ def _finite_differences(tr: Trajectory) -> tuple[np.ndarray, np.ndarray]:
     return v, a
 
 
+def _check_limits_and_ends(
+    tr: Trajectory, path: list[np.ndarray], scale: float, acc_slack: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Within the scaled limits, from the first waypoint to the last, time increasing;
+    the finite-difference velocities and accelerations."""
+    v, a = _finite_differences(tr)
+    assert np.all(np.abs(v) <= VMAX * scale * (1 + 1e-9))
+    assert np.all(np.abs(a) <= AMAX * scale**2 * (1 + acc_slack))
+    np.testing.assert_array_equal(tr.q[0], path[0])
+    np.testing.assert_array_equal(tr.q[-1], path[-1])
+    assert all(t1 > t0 for t0, t1 in zip(tr.t, tr.t[1:], strict=False))
+    return v, a
+
+
 @pytest.mark.parametrize("scale", [1.0, 0.4])
 def test_time_parameterisation_respects_limits_and_starts_and_ends_at_rest(scale: float) -> None:
     rng = np.random.default_rng(5)
     path = [rng.uniform(-2, 2, N) for _ in range(5)]
     tr = time_parameterize(path, VMAX, AMAX, velocity_scale=scale, dt=0.01)
-    v, a = _finite_differences(tr)
-    assert np.all(np.abs(v) <= VMAX * scale * (1 + 1e-9))
-    assert np.all(np.abs(a) <= AMAX * scale**2 * (1 + 1e-9))
+    v, _ = _check_limits_and_ends(tr, path, scale, acc_slack=1e-9)
     assert np.max(np.abs(v) / VMAX) > 0.9 * scale  # and it does use the velocity it has
     # at rest at both ends: the first and last intervals move at most a*dt/2 on average
     dt0, dt1 = tr.t[1] - tr.t[0], tr.t[-1] - tr.t[-2]
     assert np.all(np.abs(v[0]) <= AMAX * scale**2 * dt0)
     assert np.all(np.abs(v[-1]) <= AMAX * scale**2 * dt1)
-    np.testing.assert_array_equal(tr.q[0], path[0])
-    np.testing.assert_array_equal(tr.q[-1], path[-1])
     # every waypoint is a sample, so interpolating the samples never cuts a corner
     for w in path:
         assert any(np.array_equal(w, q) for q in np.array(tr.q))
-    assert all(t1 > t0 for t0, t1 in zip(tr.t, tr.t[1:], strict=False))
 
 
 @pytest.mark.parametrize("scale", [1.0, 0.4])
@@ -178,12 +187,7 @@ def test_blended_timing_keeps_the_limits_and_does_not_stop_at_corners(scale: flo
     rng = np.random.default_rng(7)
     path = [rng.uniform(-2, 2, N) for _ in range(6)]
     tr = blended_parameterize(path, VMAX, AMAX, velocity_scale=scale, dt=0.01)
-    v, a = _finite_differences(tr)
-    assert np.all(np.abs(v) <= VMAX * scale * (1 + 1e-9))
-    assert np.all(np.abs(a) <= AMAX * scale**2 * (1 + 1e-6))
-    np.testing.assert_array_equal(tr.q[0], path[0])
-    np.testing.assert_array_equal(tr.q[-1], path[-1])
-    assert all(t1 > t0 for t0, t1 in zip(tr.t, tr.t[1:], strict=False))
+    v, _ = _check_limits_and_ends(tr, path, scale, acc_slack=1e-6)
     exact = time_parameterize(path, VMAX, AMAX, velocity_scale=scale)
     assert tr.duration < 0.95 * exact.duration
     # It moves through every corner (no stop): the slowest interior sample is not at rest.
