@@ -3,7 +3,15 @@
 Each attempt iterates q <- clip(q + dq, limits) with dq the damped least-squares step
 that shrinks the SE3 error log(oMtool^-1 * target) expressed in the tool frame. The
 first attempt starts from the caller's seed (usually the current configuration, so
-solutions stay on the branch the robot is in); later ones from random configurations.
+solutions stay on the branch the robot is in); then, unless the solve is local (one
+attempt), from the seed turned about the first joint to face the target; then from
+`attempts - 1` random configurations.
+
+Why the turned seed: a random restart lands on any branch of the arm. Measured on
+clutter_table/30/problem_5 (Panda), a place bound that way asked the carry to swing the
+first joint by 3 rad and the fifth by 5.2 rad with the cylinder kept upright. It comes
+in addition to the random restarts: in place of one, a UR5 (whose branches are
+discrete) found no collision-free grasp of a lying cylinder that it found before.
 """
 
 from __future__ import annotations
@@ -20,7 +28,7 @@ from services.geometry.robot import FloatArray, RobotModel
 
 @dataclass(frozen=True)
 class IkOptions:
-    attempts: int = 4  # the seed, then random restarts
+    attempts: int = 4  # the seed, then random restarts (plus the turned seed; see above)
     max_iterations: int = 80
     position_tolerance: float = 1e-3  # m
     rotation_tolerance: float = 1e-2  # rad
@@ -58,6 +66,13 @@ class IkSolver:
         self.calls = 0
         self.attempts = 0
         self.iterations = 0
+        # How the tool's azimuth about the first joint follows that joint (+1 or -1: the
+        # joint's axis points up or down), measured once at home.
+        turned = robot.home.copy()
+        turned[0] += 0.1
+        self._turn_sign = (
+            1.0 if _wrap(self._azimuth(turned) - self._azimuth(robot.home)) > 0 else -1.0
+        )
 
     def solve(
         self,
@@ -86,18 +101,23 @@ class IkSolver:
         self.calls += 1
         robot = self._robot
         local_target = self._base_inv * target
-        if (
-            np.linalg.norm(local_target.translation - robot.reach_origin)
-            > robot.reach_radius
-        ):
+        if np.linalg.norm(local_target.translation - robot.reach_origin) > robot.reach_radius:
             return None, None
         seed = np.asarray(q_seed, dtype=np.float64)
         if seed.shape != (robot.nq,):
             raise ValueError(f"q_seed: expected {robot.nq} arm joint values, got {seed.shape}")
         seed = np.clip(seed, robot.lower, robot.upper)
         rejected: FloatArray | None = None
-        for attempt in range(options.attempts):
-            start = seed if attempt == 0 else robot.random_q(rng)
+        # The seed, the seed turned to face the target, then random restarts.
+        for attempt in range(options.attempts + 1):
+            if attempt == 0:
+                start = seed
+            elif attempt == 1:
+                if options.attempts == 1:
+                    break  # a local solve: the seed's neighbourhood only
+                start = self._facing(seed, local_target)
+            else:
+                start = robot.random_q(rng)
             self.attempts += 1
             q = self._descend(local_target, start, options)
             if q is None:
@@ -108,6 +128,28 @@ class IkSolver:
                 rejected = q
         return None, rejected
 
+    def _azimuth(self, q: FloatArray) -> float:
+        """The tool's direction (rad) seen from the first joint, in the base frame."""
+        robot = self._robot
+        self._fq[self._arm_q] = q
+        pin.forwardKinematics(robot.model, self._data, self._fq)
+        pin.updateFramePlacement(robot.model, self._data, robot.tool_frame_id)
+        d = self._data.oMf[robot.tool_frame_id].translation - robot.reach_origin
+        return float(np.arctan2(d[1], d[0]))
+
+    def _facing(self, q: FloatArray, target: pin.SE3) -> FloatArray:
+        """`q` with its first joint turned so the tool faces `target` (base frame)."""
+        robot = self._robot
+        d = target.translation - robot.reach_origin
+        turn = _wrap(float(np.arctan2(d[1], d[0])) - self._azimuth(q)) * self._turn_sign
+        out = q.copy()
+        for j0 in (q[0] + turn, q[0] + turn - 2 * np.pi, q[0] + turn + 2 * np.pi):
+            if robot.lower[0] <= j0 <= robot.upper[0]:
+                out[0] = j0
+                return out
+        out[0] = float(np.clip(q[0] + turn, robot.lower[0], robot.upper[0]))
+        return out
+
     def tool_pose(self, q: npt.ArrayLike) -> pin.SE3:
         """Forward kinematics: the tool frame in the world at arm configuration `q`."""
         robot = self._robot
@@ -116,9 +158,7 @@ class IkSolver:
         pin.updateFramePlacement(robot.model, self._data, robot.tool_frame_id)
         return self._base_inv.inverse() * self._data.oMf[robot.tool_frame_id]
 
-    def _descend(
-        self, target: pin.SE3, start: FloatArray, options: IkOptions
-    ) -> FloatArray | None:
+    def _descend(self, target: pin.SE3, start: FloatArray, options: IkOptions) -> FloatArray | None:
         robot = self._robot
         model, data, fid = robot.model, self._data, robot.tool_frame_id
         fq = self._fq
@@ -152,6 +192,10 @@ class IkSolver:
                 dq *= options.max_step / step
             q = np.clip(q + dq, robot.lower, robot.upper)
         return None
+
+
+def _wrap(angle: float) -> float:
+    return float((angle + np.pi) % (2 * np.pi) - np.pi)
 
 
 def solve_ik(

@@ -4,7 +4,7 @@ not accept a binding the motion planner would then reject) and the motion planne
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,6 +44,18 @@ def segment_is_valid(
     is_valid: Validity, a: Vector, b: Vector, step: float, *, skip_start: bool = False
 ) -> bool:
     return first_invalid_on_segment(is_valid, a, b, step, skip_start=skip_start) is None
+
+
+def path_is_valid(is_valid: Validity, path: Sequence[Vector], step: float) -> bool:
+    """Every waypoint and every interpolated state between consecutive waypoints is valid."""
+    if not path:
+        return False
+    if len(path) == 1:
+        return is_valid(path[0])
+    return all(
+        segment_is_valid(is_valid, path[i], path[i + 1], step, skip_start=i > 0)
+        for i in range(len(path) - 1)
+    )
 
 
 def _bisection_order(n: int, skip_start: bool) -> list[int]:

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Collection
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, replace
 from functools import partial
 from typing import Literal
@@ -36,15 +36,21 @@ from proto.messages import (
 )
 from proto.scene import Box, MovableObject, Pose, Scene
 from services.geometry.collision import SELF, CollisionWorld
+from services.geometry.ik import IkSolver
+from services.geometry.lift import clear_tool_z, highest_top
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner import rrt
+from services.motion_planner.overhead import over_the_top
 from services.motion_planner.smoothing import (
     DEFAULT_CHECK_STEP,
+    SegmentCost,
     Validity,
     Vector,
     first_invalid_on_segment,
     path_is_valid,
+    segment_is_valid,
+    shortcut,
 )
 from services.motion_planner.timing import (
     blended_parameterize,
@@ -291,6 +297,11 @@ class _ActionPlanner:
             max_velocity=self.robot.max_velocity,
             max_acceleration=self.robot.max_acceleration,
         )
+        over = self._overhead(seg, cost)
+        if over is not None:
+            self.attempts = 1
+            self.approach_waypoints = len(over.path or ())
+            return over
         outcome: rrt.PlanOutcome | None = None
         for attempt in range(self.request.attempts):
             self.attempts = attempt + 1
@@ -312,6 +323,48 @@ class _ActionPlanner:
                 break
         assert outcome is not None
         return outcome
+
+    def _overhead(self, seg: _Segment, cost: SegmentCost) -> rrt.PlanOutcome | None:
+        """Up, across and down (overhead.py), tried before any search when the straight
+        move is blocked; None when the direct move is free or this way is not."""
+        check = self._counted(seg)
+        if segment_is_valid(check, self.start, self.pre, CHECK_STEP):
+            return None  # the search's own first test takes it
+        t0 = time.perf_counter()
+        ik = IkSolver(self.robot, pose_to_se3(self.scene.robot.base))
+        seed = _attempt_seed(self.request.seed, 0)
+
+        def across(a: Vector, b: Vector) -> list[Vector] | None:
+            out = rrt.solve(
+                seg.is_valid,
+                self.robot.lower,
+                self.robot.upper,
+                a,
+                b,
+                self.request.timeout_s / 2,
+                seed,
+                check_step=CHECK_STEP,
+                segment_cost=cost,
+            )
+            self.checks += out.validity_checks
+            return out.path
+
+        path = over_the_top(check, ik, self.start, self.pre, self._clear_z(ik), CHECK_STEP, across)
+        if path is not None:
+            path = shortcut(path, check, np.random.default_rng(seed), CHECK_STEP, cost=cost)
+            path[0], path[-1] = self.start, self.pre
+        elapsed = time.perf_counter() - t0
+        self.rrt_s += elapsed
+        if path is None:
+            return None
+        return rrt.PlanOutcome(path, "overhead", 0, elapsed, len(path))
+
+    def _clear_z(self, ik: IkSolver) -> Callable[[Vector], float]:
+        """The tool height at which the hand, and what it holds, clear every object."""
+        held = self.request.state.held
+        top = highest_top(self.scene.objects, held.object_id if held else None)
+        carried = (self.scene.object(held.object_id), pose_to_se3(held.grasp)) if held else None
+        return lambda q: clear_tool_z(top, ik.tool_pose(q), carried)
 
     # -------------------------------------------------------------- failures
 

@@ -38,7 +38,9 @@ from services.motion_planner.smoothing import (
 # checks and changed no outcome.
 DEFAULT_RESOLUTION = 0.01
 
-PlanStatus = Literal["direct", "solved", "invalid_start", "invalid_goal", "timeout", "unverified"]
+PlanStatus = Literal[
+    "direct", "solved", "overhead", "invalid_start", "invalid_goal", "timeout", "unverified"
+]
 
 # OMPL seeds every new RNG from one process-wide seed generator. Re-seeding it before each
 # query and building the planner under this lock makes a query's samples depend on its

@@ -17,6 +17,7 @@ from services.geometry.segments import (
     Vector,
     first_invalid_on_segment,
     interpolate_segment,
+    path_is_valid,
     segment_is_valid,
 )
 
@@ -26,20 +27,9 @@ __all__ = [
     "Vector",
     "first_invalid_on_segment",
     "interpolate_segment",
+    "path_is_valid",
     "segment_is_valid",
 ]
-
-
-def path_is_valid(is_valid: Validity, path: Sequence[Vector], step: float) -> bool:
-    """Every waypoint and every interpolated state between consecutive waypoints is valid."""
-    if not path:
-        return False
-    if len(path) == 1:
-        return is_valid(path[0])
-    return all(
-        segment_is_valid(is_valid, path[i], path[i + 1], step, skip_start=i > 0)
-        for i in range(len(path) - 1)
-    )
 
 
 def path_length(path: Sequence[Vector]) -> float:

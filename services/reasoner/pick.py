@@ -11,11 +11,13 @@ from proto.messages import ActionGeometry, Failure, HeldObject
 from proto.scene import Cylinder, MovableObject
 from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
+from services.geometry.lift import clear_tool_z, highest_top, vertical_leg
 from services.geometry.robot import FloatArray, as_arm_q
 from services.geometry.segments import (
     DEFAULT_CHECK_STEP as STEP,
 )
 from services.geometry.segments import (
+    path_is_valid,
     segment_collisions,
     segment_is_valid,
 )
@@ -77,6 +79,18 @@ def _pick_valid(
             lambda q: holding.is_valid(q, held_may_touch=support), configs.q, configs.post_q, STEP
         )
     )
+
+
+def _liftable(
+    ctx: BindContext, predicted: PredictedWorld, holding: CollisionWorld, obj: MovableObject,
+    configs: PickConfigs,
+) -> bool:
+    """From the lift, the object can go straight on up until it clears every other
+    object: IK all the way, and free of collisions."""
+    top = highest_top(predicted.scene.objects, obj.id)
+    tool = ctx.ik.tool_pose(configs.post_q)
+    leg = vertical_leg(ctx.ik, configs.post_q, clear_tool_z(top, tool, (obj, configs.grasp)))
+    return leg is not None and path_is_valid(holding.is_valid, leg, STEP)
 
 
 def _holding(
@@ -175,6 +189,7 @@ def bind_pick(
     yaws = grasps.side_grasp_yaws(grasps.random_yaw_start(ctx.rng), ctx.max_grasps)
     holding: CollisionWorld | None = None
     best: Blockage | None = None
+    stuck: PickConfigs | None = None
     solved = 0
     opts = ctx.options
 
@@ -211,7 +226,14 @@ def bind_pick(
         held = HeldObject(object_id=obj_id, grasp=se3_to_pose(grasp))
         holding = _holding(holding, predicted, held)
         if q is not None and _pick_valid(free, holding, obj_id, support, configs):
-            return _geometry(ctx, obj, configs), configs
+            # A grasp the arm cannot lift out of the clutter (a joint at its limit)
+            # leaves the carry to find the way out, and a search often cannot: taken
+            # only if every valid grasp is like that.
+            if _liftable(ctx, predicted, holding, obj, configs):
+                return _geometry(ctx, obj, configs), configs
+            if stuck is None:
+                stuck = configs
+            continue
         candidate = blockage(
             _pick_blockage(free, holding, obj_id, support, configs), object_ids, {obj_id}, order,
             protected=_protected(ctx, predicted),
@@ -219,6 +241,8 @@ def bind_pick(
         if better(candidate, best):
             best = candidate
 
+    if stuck is not None:
+        return _geometry(ctx, obj, stuck), stuck
     if best is None:
         return ctx.fail(
             "unreachable", obj_id,

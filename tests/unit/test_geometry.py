@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import NoReturn
 
 import coal
 import numpy as np
@@ -14,7 +15,8 @@ from proto.scene import Cylinder, Goal, MovableObject, Pose, Scene, Surface
 from services.common.scenarios import load_scene
 from services.geometry import grasps
 from services.geometry.collision import SAFETY_MARGIN, SELF, CollisionWorld
-from services.geometry.ik import IkSolver, solve_ik
+from services.geometry.ik import IkOptions, IkSolver, solve_ik
+from services.geometry.lift import LEG_STEP, MAX_RISE, vertical_leg
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3, se3_to_pose, translation
 
@@ -350,3 +352,54 @@ def test_side_grasp_points_the_approach_at_the_axis() -> None:
         back = grasps.backed_off(t).translation
         assert np.allclose(back[:2], 0.08 * np.array([math.cos(yaw), math.sin(yaw)]))
         assert back[2] == pytest.approx(0.0)
+
+
+class _NoRestarts(np.random.Generator):
+    """A generator that fails the test if the IK draws a random restart."""
+
+    def __init__(self) -> None:
+        super().__init__(np.random.PCG64(0))
+
+    def uniform(self, *args: object, **kwargs: object) -> NoReturn:  # type: ignore[override]
+        raise AssertionError("a random restart was drawn")
+
+
+def test_ik_turns_a_seed_facing_away_to_face_the_target_before_any_random_restart(
+    robot: RobotModel,
+) -> None:
+    target = side_grasp_target(lone_scene((0.1, -0.6)), yaw=math.pi / 2)
+    away = robot.home.copy()
+    away[0] = 2.0  # the hand points to the other side of the robot
+    solver = IkSolver(robot)
+    assert solver.solve(target, away, np.random.default_rng(0), IkOptions(attempts=1)) is None
+    q = solver.solve(target, away, _NoRestarts(), IkOptions(attempts=2))
+    assert q is not None
+    reached = solver.tool_pose(q)
+    assert np.linalg.norm(reached.translation - target.translation) < 1e-3
+
+
+def test_a_vertical_leg_rises_straight_up_keeping_the_orientation(robot: RobotModel) -> None:
+    scene = lone_scene()
+    solver = IkSolver(robot)
+    q = solve_ik(robot, side_grasp_target(scene, 3 * math.pi / 4), robot.home,
+                 np.random.default_rng(0))
+    assert q is not None
+    start = solver.tool_pose(q)
+    leg = vertical_leg(solver, q, 0.35)
+    assert leg is not None and len(leg) >= 2
+    np.testing.assert_array_equal(leg[0], q)
+    tools = [solver.tool_pose(c) for c in leg]
+    for before, after in zip(tools, tools[1:], strict=False):
+        assert 0 < after.translation[2] - before.translation[2] <= LEG_STEP + 1e-3
+    for t in tools:
+        assert np.linalg.norm(t.translation[:2] - start.translation[:2]) < 2e-3
+        assert np.linalg.norm(pin.log3(t.rotation.T @ start.rotation)) < 2e-2
+    assert abs(tools[-1].translation[2] - 0.35) < 1e-3
+    assert vertical_leg(solver, q, 0.05) == [q]  # already above
+    assert vertical_leg(solver, q, start.translation[2] + MAX_RISE + 0.01) is None
+    # The grasp from the other side, as IK finds it from home, has the wrist (joint 5)
+    # at its limit: it can't be lifted far (why the reasoner prefers liftable grasps).
+    stuck = solve_ik(robot, side_grasp_target(scene, math.pi), robot.home,
+                     np.random.default_rng(0))
+    assert stuck is not None and stuck[4] <= robot.lower[4] + 1e-6
+    assert vertical_leg(solver, stuck, 0.35) is None

@@ -10,10 +10,13 @@ import numpy as np
 import pytest
 
 from proto.messages import Action, ActionGeometry, HeldObject, MotionRequest, Trajectory, WorldState
-from proto.scene import Pose, Scene
+from proto.scene import Box, Cylinder, Goal, MovableObject, Pose, Scene
 from services.common.scenarios import load_scene
+from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
+from services.geometry.ik import LOCAL_OPTIONS, IkSolver
 from services.geometry.robot import load_robot
+from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.motion_planner import (
     blended_parameterize,
     plan_motion,
@@ -21,6 +24,7 @@ from services.motion_planner import (
     solve,
     time_parameterize,
 )
+from services.motion_planner.overhead import over_the_top
 from services.motion_planner.rrt import plan_path
 from services.motion_planner.smoothing import (
     drop_redundant_waypoints,
@@ -384,3 +388,80 @@ def test_bad_motion_requests_name_the_field(scene: Scene) -> None:
     with pytest.raises(ValueError, match="geometry.pre_q: joint 3"):
         bad = pick.model_copy(update={"pre_q": [0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.0]})
         plan_motion(MotionRequest(state=_home_state(scene), geometry=bad))
+
+
+# ------------------------------------------------------- over the clutter
+
+
+def _wall_scene() -> Scene:
+    """A wall 0.2 m high between two spots on the table, and a can beyond it."""
+    wall = MovableObject(
+        id="wall", geometry=Box(size=(0.3, 0.03, 0.2)), pose=Pose(xyz=(0.55, 0.0, 0.1))
+    )
+    can = MovableObject(
+        id="can", geometry=Cylinder(radius=0.015, height=0.2), pose=Pose(xyz=(0.5, 0.2, 0.096))
+    )
+    table = load_scene("clutter_table/15/problem_0").surfaces[0]
+    return Scene(name="wall", surfaces=[table], objects=[wall, can], goal=Goal(holding="can"))
+
+
+def _side_grasp_q(
+    world: CollisionWorld, ik: IkSolver, xy: tuple[float, float], back: float = 0.0
+) -> np.ndarray:
+    tool = pose_to_se3(Pose(xyz=(xy[0], xy[1], 0.096))) * grasps.tool_in_object(
+        Cylinder(radius=0.015, height=0.2), 3 * math.pi / 4
+    )
+    tool = grasps.backed_off(tool, back) if back else tool
+    home = load_robot("panda").home
+    q, _ = ik.solve_filtered(tool, home, np.random.default_rng(0), world.is_valid)
+    assert q is not None
+    return q
+
+
+def test_over_the_top_goes_up_across_and_down_where_the_straight_move_is_blocked() -> None:
+    robot = load_robot("panda")
+    world = CollisionWorld(robot, WorldState(scene=_wall_scene(), q=list(robot.home)))
+    ik = IkSolver(robot)
+    a = _side_grasp_q(world, ik, (0.5, -0.2))
+    b = _side_grasp_q(world, ik, (0.5, 0.2), back=0.08)
+    assert not segment_is_valid(world.is_valid, a, b, 0.02)
+    path = over_the_top(world.is_valid, ik, a, b, lambda q: 0.29, 0.02, lambda x, y: None)
+    assert path is not None and path_is_valid(world.is_valid, path, 0.02)
+    np.testing.assert_allclose(path[0], a)
+    np.testing.assert_allclose(path[-1], b)
+    heights = [float(ik.tool_pose(q).translation[2]) for q in path]
+    assert max(heights) >= 0.29 - 1e-3  # over the wall's top at 0.2
+    # Unreachable height: no such path (and the caller falls back to a search).
+    assert over_the_top(world.is_valid, ik, a, b, lambda q: 2.0, 0.02, lambda x, y: None) is None
+
+
+def test_a_blocked_approach_is_planned_over_the_top_without_a_search() -> None:
+    robot = load_robot("panda")
+    scene = _wall_scene()
+    state = WorldState(scene=scene, q=list(robot.home))
+    world = CollisionWorld(robot, state)
+    ik = IkSolver(robot)
+    start = _side_grasp_q(world, ik, (0.5, -0.2))
+    pre = _side_grasp_q(world, ik, (0.5, 0.2), back=0.08)
+    grasp_q = ik.solve(
+        pose_to_se3(scene.object("can").pose)
+        * grasps.tool_in_object(Cylinder(radius=0.015, height=0.2), 3 * math.pi / 4),
+        pre, np.random.default_rng(0), LOCAL_OPTIONS,
+    )
+    assert grasp_q is not None
+    post = ik.solve(grasps.lifted(ik.tool_pose(grasp_q)), grasp_q, np.random.default_rng(0),
+                    LOCAL_OPTIONS)
+    assert post is not None
+    tool_in_can = pose_to_se3(scene.object("can").pose).inverse() * ik.tool_pose(grasp_q)
+    pick = ActionGeometry(
+        action=Action(name="pick", args=["can", "table"]), object_id="can",
+        pre_q=list(pre), q=list(grasp_q), post_q=list(post),
+        grasp=se3_to_pose(tool_in_can.inverse()), object_pose=scene.object("can").pose,
+    )
+    req = MotionRequest(state=state.model_copy(update={"q": list(start)}), geometry=pick, seed=0)
+    reply, stats = plan_motion_with_stats(req)
+    assert reply.status == "ok", reply.failure
+    assert stats.approach_status == "overhead"
+    assert reply.approach is not None
+    assert _samples_valid(reply.approach, world.is_valid)
+    assert max(float(ik.tool_pose(q).translation[2]) for q in reply.approach.q) > 0.25

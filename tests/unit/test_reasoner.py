@@ -392,8 +392,8 @@ def test_a_hand_made_ring_names_its_members_as_obstructors(robot: RobotModel) ->
 
 def test_lying_cylinder_is_grasped_from_above_clear_of_the_table(robot: RobotModel) -> None:
     """A knocked-over cylinder: its grasps around the (now level) axis include the ones
-    from above; the tool stops LYING_STANDOFFS[0] short of the axis so the fingertips clear
-    the table, and the place that follows stands it upright."""
+    from above; the tool stops one of the LYING_STANDOFFS short of the axis so the
+    fingertips clear the table, and the place that follows stands it upright."""
     scene = load_scene("tests/e2e/scenes/knocked_over.yaml")
     lying = next(o for o in scene.objects if o.id == "object_0")
     frame = pose_to_se3(lying.pose)
@@ -408,7 +408,8 @@ def test_lying_cylinder_is_grasped_from_above_clear_of_the_table(robot: RobotMod
     axis = frame.rotation[:, 2]
     off = tool.translation - frame.translation
     off_axis = off - (off @ axis) * axis
-    assert float(np.linalg.norm(off_axis)) == pytest.approx(grasps.LYING_STANDOFFS[0], abs=1e-3)
+    standoff = float(np.linalg.norm(off_axis))
+    assert any(abs(standoff - s) < 1e-3 for s in grasps.LYING_STANDOFFS), standoff
     assert place.placement is not None
     assert max(abs(place.placement.rpy[0]), abs(place.placement.rpy[1])) < 1e-6
 
