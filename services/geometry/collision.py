@@ -76,6 +76,12 @@ class CollisionWorld:
         self._objects: dict[str, MovableObject] = {o.id: o for o in scene.objects}
         self._poses: dict[str, Pose] = {o.id: o.pose for o in scene.objects}
         self._data = robot.model.createData()
+        self._arm_index = np.array(robot.arm_idx_q, dtype=np.intp)
+        self._arm_shape = (robot.nq,)
+        self._lower = robot.lower - 1e-6
+        self._upper = robot.upper + 1e-6
+        self._template = np.zeros(robot.model.nq)
+        self._template_finger: float | None = None
         self._held: HeldObject | None = None
         self._check_held(state.held, "state.held")
         self._held = state.held
@@ -143,8 +149,8 @@ class CollisionWorld:
     ) -> bool:
         """Within the joint limits and `collisions(q, ignore, held_may_touch)` is empty."""
         fq = self._full_q(q)
-        arm = fq[list(self._robot.arm_idx_q)]
-        if not self._robot.within_limits(arm, 1e-6):
+        arm = fq[self._arm_index]
+        if (arm < self._lower).any() or (arm > self._upper).any():
             return False
         self._set_filters(ignore, held_may_touch)
         return not pin.computeCollisions(
@@ -196,7 +202,19 @@ class CollisionWorld:
         return holding_width(shape, pose_to_se3(held.grasp))
 
     def _full_q(self, q: npt.ArrayLike) -> FloatArray:
-        return self._robot.full_q(np.asarray(q, dtype=np.float64), self._finger)
+        # Called for every state a planner checks: a copy of a template with the fingers
+        # set is a fraction of building the configuration afresh.
+        arm = np.asarray(q, dtype=np.float64)
+        if arm.shape != self._arm_shape:
+            raise ValueError(
+                f"q: expected {self._robot.nq} arm joint values, got shape {arm.shape}"
+            )
+        if self._template_finger != self._finger:
+            self._template = self._robot.full_q(self._robot.home, self._finger)
+            self._template_finger = self._finger
+        fq = self._template.copy()
+        fq[self._arm_index] = arm
+        return fq
 
     def _build(self) -> None:
         robot = self._robot
