@@ -16,6 +16,7 @@ discrete) found no collision-free grasp of a lying cylinder that it found before
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -63,6 +64,7 @@ class IkSolver:
         self._fq = robot.full_q(robot.home, robot.facts.finger_open)
         self._arm_q = list(robot.arm_idx_q)
         self._arm_v = list(robot.arm_idx_v)
+        self._arm_q_index = np.array(robot.arm_idx_q, dtype=np.intp)
         self.calls = 0
         self.attempts = 0
         self.iterations = 0
@@ -166,15 +168,18 @@ class IkSolver:
         best = np.inf
         since_best = 0
         eye6 = np.eye(6)
+        lower, upper = robot.lower, robot.upper
+        arm_q, arm_v = self._arm_q_index, self._arm_v
         for _ in range(options.max_iterations):
             self.iterations += 1
-            fq[self._arm_q] = q
-            pin.forwardKinematics(model, data, fq)
+            fq[arm_q] = q
+            # The joint Jacobians come with the forward kinematics: one pass for both.
+            pin.computeJointJacobians(model, data, fq)
             pin.updateFramePlacement(model, data, fid)
             error_frame = data.oMf[fid].actInv(target)
             err = pin.log6(error_frame).vector
-            pos_err = float(np.linalg.norm(err[:3]))
-            rot_err = float(np.linalg.norm(err[3:]))
+            pos_err = math.sqrt(float(err[:3] @ err[:3]))
+            rot_err = math.sqrt(float(err[3:] @ err[3:]))
             if pos_err < options.position_tolerance and rot_err < options.rotation_tolerance:
                 return q
             total = pos_err + rot_err
@@ -184,13 +189,13 @@ class IkSolver:
                 since_best += 1
                 if since_best > options.patience:
                     return None
-            jac = pin.computeFrameJacobian(model, data, fq, fid, pin.LOCAL)[:, self._arm_v]
+            jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL)[:, arm_v]
             jac = pin.Jlog6(error_frame.inverse()) @ jac
             dq = jac.T @ np.linalg.solve(jac @ jac.T + options.damping * eye6, err)
-            step = float(np.max(np.abs(dq)))
+            step = float(np.abs(dq).max())
             if step > options.max_step:
                 dq *= options.max_step / step
-            q = np.clip(q + dq, robot.lower, robot.upper)
+            q = np.minimum(np.maximum(q + dq, lower), upper)
         return None
 
 
