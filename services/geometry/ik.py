@@ -62,9 +62,8 @@ class IkSolver:
         self._data = robot.model.createData()
         self._base_inv = base.inverse() if base is not None else pin.SE3.Identity()
         self._fq = robot.full_q(robot.home, robot.facts.finger_open)
-        self._arm_q = list(robot.arm_idx_q)
+        self._arm_q = np.array(robot.arm_idx_q, dtype=np.intp)
         self._arm_v = list(robot.arm_idx_v)
-        self._arm_q_index = np.array(robot.arm_idx_q, dtype=np.intp)
         self.calls = 0
         self.attempts = 0
         self.iterations = 0
@@ -169,7 +168,7 @@ class IkSolver:
         since_best = 0
         eye6 = np.eye(6)
         lower, upper = robot.lower, robot.upper
-        arm_q, arm_v = self._arm_q_index, self._arm_v
+        arm_q, arm_v = self._arm_q, self._arm_v
         for _ in range(options.max_iterations):
             self.iterations += 1
             fq[arm_q] = q

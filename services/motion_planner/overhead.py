@@ -35,9 +35,8 @@ def over_the_top(
     if len(up) == 1 and len(down) == 1:
         return None  # nothing to add to a plain search
     down.reverse()
-    middle: list[Vector] | None = [up[-1], down[0]]
-    if not path_is_valid(is_valid, [up[-1], down[0]], step):
-        middle = across(up[-1], down[0])
+    straight = [up[-1], down[0]]
+    middle = straight if path_is_valid(is_valid, straight, step) else across(*straight)
     if middle is None:
         return None
     return up[:-1] + middle + down[1:]

@@ -21,10 +21,10 @@ class ReasonerOptions:
     # The IK cache: a hint is reused when its object moved less than this (m, rad).
     hint_position_tolerance: float = 0.005
     hint_rotation_tolerance: float = 0.02
-    # Placement spots: candidates drawn per place, and how many are tried with IK.
     # Approach pitches (rad, down from level) of the side grasps, tried in order: each
     # pitch gives the 40 yaws. The paper's grasps are level, (0.0,).
     grasp_pitches: tuple[float, ...] = (0.0,)
+    # Placement spots: candidates drawn per place, and how many are tried with IK.
     placement_samples: int = 400
     max_spots: int = 50
     # Free space kept between a placed object and its neighbours (surface to surface).

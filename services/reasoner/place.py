@@ -93,8 +93,9 @@ def candidate_spots(
         )
     gaps = _gaps(xy, radius, others)
     free = gaps >= opts.placement_clearance
-    if near is not None and support.slot_pose is None:
-        free &= np.linalg.norm(xy - np.asarray(near), axis=1) >= opts.min_carry
+    carry = np.linalg.norm(xy - np.asarray(near), axis=1) if near is not None else None
+    if carry is not None and support.slot_pose is None:
+        free &= carry >= opts.min_carry
     if ctx.avoid and support.slot_pose is None:
         d = np.linalg.norm(xy[:, None, :] - np.array(ctx.avoid)[None, :, :], axis=2)
         free &= np.min(d, axis=1) >= opts.avoid_radius
@@ -109,8 +110,8 @@ def candidate_spots(
         return [], blockers
     idx = np.flatnonzero(free)
     score = np.minimum(gaps[idx], opts.open_space)
-    if near is not None:
-        score = score - opts.carry_weight * np.linalg.norm(xy[idx] - np.asarray(near), axis=1)
+    if carry is not None:
+        score = score - opts.carry_weight * carry[idx]
     if ctx.corridor_to is not None:
         # The arm reaches the goal's object over the strip from its base to it; a
         # spot there would make the placed object the next obstruction.
