@@ -128,6 +128,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
             move_prob=args.move_prob,
             grasp_fail_prob=args.grasp_fail_prob,
             perception_noise=args.perception_noise,
+            grasps_from_above=args.grasps_from_above,
         )
         result, processes = solve(req, as_json=args.json, events_file=args.events)
     except (ScenarioError, ValidationError, ServiceError, TimeoutError, RuntimeError) as exc:
@@ -184,6 +185,10 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--move-prob", type=float, help="chance an object moves after each action")
     s.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     s.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
+    s.add_argument(
+        "--grasps-from-above", action="store_true",
+        help="beyond the paper: steep grasps of a cylinder's top when every side grasp is blocked",
+    )
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")
     s.set_defaults(func=_cmd_solve)

@@ -15,6 +15,12 @@ from proto.scene import Pose, Scene
 ErrorCode = Literal["invalid_request", "infeasible", "timeout", "unavailable", "internal"]
 
 
+# Beyond the paper, off by default so the benchmarks compare like with like.
+GRASPS_FROM_ABOVE_DOC = (
+    "beyond the paper's level side grasps: when all of an upright cylinder's are "
+    "blocked, also try grasps tilted steeply down onto its upper end"
+)
+
 class Message(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
@@ -133,6 +139,9 @@ class CheckRequest(Message):
         default=[],
         description="objects to name as obstructors only when no candidate avoids them",
     )
+    grasps_from_above: bool = Field(
+        default=False, description=GRASPS_FROM_ABOVE_DOC
+    )
 
 
 class CheckReply(Message):
@@ -242,6 +251,7 @@ class RunRequest(Message):
     perception_noise: Annotated[float, Field(ge=0, le=0.05)] | None = Field(
         default=None, description="std dev of perceived positions, metres"
     )
+    grasps_from_above: bool = Field(default=False, description=GRASPS_FROM_ABOVE_DOC)
 
     @field_validator("horizon")
     @classmethod

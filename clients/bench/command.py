@@ -81,6 +81,10 @@ def run_parser() -> argparse.ArgumentParser:
     ap.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     ap.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     ap.add_argument(
+        "--grasps-from-above", action="store_true",
+        help="beyond the paper's grasps (see RunRequest); best in an --out of its own",
+    )
+    ap.add_argument(
         "--time-limit",
         type=float,
         default=PAPER_TIME_LIMIT_S,
@@ -140,7 +144,9 @@ def _run(argv: list[str]) -> int:
             names = [n for n in names if instance_index(n) in args.instances]
             if not names:
                 raise ValueError("instances: no scenario left after the filter")
-        overrides = Overrides(args.move_prob, args.grasp_fail_prob, args.perception_noise)
+        overrides = Overrides(
+            args.move_prob, args.grasp_fail_prob, args.perception_noise, args.grasps_from_above
+        )
         trials = expand(
             names,
             robots=args.robots,

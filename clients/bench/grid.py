@@ -61,6 +61,9 @@ class Overrides:
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
+    # Not a perturbation but kept with them: beyond the paper's grasps, so its trials
+    # are other trials than the paper-faithful ones (RunRequest.grasps_from_above).
+    grasps_from_above: bool = False
 
     def __post_init__(self) -> None:
         for name in ("move_prob", "grasp_fail_prob"):
@@ -98,6 +101,7 @@ class Trial:
             self.overrides.move_prob,
             self.overrides.grasp_fail_prob,
             self.overrides.perception_noise,
+            self.overrides.grasps_from_above,
         )
 
     def request(self) -> RunRequest:
@@ -112,6 +116,7 @@ class Trial:
             move_prob=self.overrides.move_prob,
             grasp_fail_prob=self.overrides.grasp_fail_prob,
             perception_noise=self.overrides.perception_noise,
+            grasps_from_above=self.overrides.grasps_from_above,
         )
 
 
@@ -127,13 +132,15 @@ def trial_key(
     move_prob: float | None,
     grasp_fail_prob: float | None,
     perception_noise: float | None,
+    grasps_from_above: bool = False,
 ) -> str:
     def f(v: float | None) -> str:
         return "-" if v is None else repr(float(v))
 
-    return "|".join(
-        [scenario, robot, mode, str(seed), f(move_prob), f(grasp_fail_prob), f(perception_noise)]
-    )
+    parts = [scenario, robot, mode, str(seed)]
+    parts += [f(move_prob), f(grasp_fail_prob), f(perception_noise)]
+    # Appended only when set, so the keys of paper-faithful trials stay as they were.
+    return "|".join(parts + (["grasps_from_above"] if grasps_from_above else []))
 
 
 def natural_key(name: str) -> list[object]:

@@ -318,6 +318,8 @@ def render(
             for p in perturb
             if any(v is not None for v in p)
         )
+        if any(r.grasps_from_above for r in recs if r.benchmark == b.name):
+            over = "; ".join(x for x in (over, "grasps from above (beyond the paper)") if x)
         lines += ["", f"## {b.title} (`{b.name}`)", ""]
         if over:
             lines += [over, ""]

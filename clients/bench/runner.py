@@ -55,6 +55,7 @@ class TrialRecord(BaseModel):
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
+    grasps_from_above: bool = False
     time_limit_s: float
     status: str
     message: str = ""
@@ -89,6 +90,7 @@ class TrialRecord(BaseModel):
             self.move_prob,
             self.grasp_fail_prob,
             self.perception_noise,
+            self.grasps_from_above,
         )
 
     @property
@@ -120,6 +122,7 @@ def record_for(
         move_prob=trial.overrides.move_prob,
         grasp_fail_prob=trial.overrides.grasp_fail_prob,
         perception_noise=trial.overrides.perception_noise,
+        grasps_from_above=trial.overrides.grasps_from_above,
         time_limit_s=trial.time_limit_s,
         status=result.status,
         message=result.message,

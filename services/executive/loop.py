@@ -97,6 +97,7 @@ class RunSettings:
     # A place is executed in two legs, with a look at the grasp between (see
     # Run._carry); rebound when the object turned more than this (rad) in the hand.
     check_grasp_before_release: bool = True
+    grasps_from_above: bool = False  # CheckRequest.grasps_from_above
     grasp_drift_tolerance: float = 0.035
 
 
@@ -220,6 +221,7 @@ class Run:
             hints=hints,
             seed=self._seed(),
             protected=sorted(self.protected),
+            grasps_from_above=self.settings.grasps_from_above,
         )
         with self._timed("reasoning_s"):
             reply = self.w.check(req)

@@ -29,6 +29,7 @@ def settings_for(start: StartRun) -> RunSettings:
         seed=r.seed,
         max_iterations=r.max_iterations,
         time_limit_s=r.time_limit_s,
+        grasps_from_above=r.grasps_from_above,
     )
 
 

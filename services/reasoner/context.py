@@ -24,6 +24,16 @@ class ReasonerOptions:
     # Approach pitches (rad, down from level) of the side grasps, tried in order: each
     # pitch gives the 40 yaws. The paper's grasps are level, (0.0,).
     grasp_pitches: tuple[float, ...] = (0.0,)
+    # Beyond the paper: when every level side grasp of an upright cylinder is blocked,
+    # grasps from above, (pitch rad, height fraction) each with the same yaws: the
+    # approach tilted steeply down onto the cylinder's upper end, so the hand stays
+    # above the neighbours' tops and only the fingers go down beside it. Measured on
+    # clutter_table/35/problem_0 (UR5), whose level grasps block each other in a ring
+    # (object_14 needs object_24 moved and object_24 needs object_14 moved, in all 5
+    # horizons the run ended with no plan): at (1.2, 0.9) the goal's object_0 and
+    # four of its five neighbours have a free grasp; at (0.5, 0.5) none, at
+    # (1.0, 0.85) one. Used when the request asks (CheckRequest.grasps_from_above).
+    grasps_from_above: tuple[tuple[float, float], ...] = ((1.2, 0.9),)  # if asked for
     # Placement spots: candidates drawn per place, and how many are tried with IK.
     placement_samples: int = 400
     max_spots: int = 50
@@ -76,6 +86,7 @@ class BindContext:
     avoid: tuple[tuple[float, float], ...] = ()  # spots (x, y) a placement must keep off
     protected: tuple[str, ...] = ()  # objects named as obstructors only as a last resort
     corridor_to: tuple[float, float] | None = None  # where the goal's object stands
+    grasps_from_above: tuple[tuple[float, float], ...] = ()  # as the request asks
 
     def fail(
         self,

@@ -119,6 +119,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             avoid=avoid.get(index, ()),
             protected=tuple(request.protected),
             corridor_to=_goal_xy(world),
+            grasps_from_above=options.grasps_from_above if request.grasps_from_above else (),
         )
         result = _bind(ctx, world, action, ik)
         if isinstance(result, Failure):

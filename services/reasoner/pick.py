@@ -197,17 +197,21 @@ def bind_pick(
         return free.is_valid(q, ignore=(obj_id,))
 
     heights = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
-    # A higher grasp is tried only while no grasp below it had any IK solution.
-    sweep = [
+    level = [
         (h, s, p, yaw)
         for h in heights
         for s in standoffs
         for p in opts.grasp_pitches
         for yaw in yaws
     ]
-    for order, (height, standoff, pitch, yaw) in enumerate(sweep):
-        if height != heights[0] and solved > 0:
-            break
+    # Grasps from above, when asked for, come after every level grasp (ReasonerOptions);
+    # a lying cylinder has its own grasps from above among its side grasps.
+    upright = standoffs == (0.0,)
+    above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
+    for order, (height, standoff, pitch, yaw) in enumerate(level + above):
+        # A higher level grasp is tried only while no grasp below it had any IK solution.
+        if order < len(level) and height != heights[0] and solved > 0:
+            continue
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);

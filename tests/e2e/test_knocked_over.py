@@ -20,7 +20,7 @@ from proto.messages import (
     RunRef,
     WorldState,
 )
-from proto.scene import Pose
+from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
 from services.executive.state import observed_world
 from services.geometry.transforms import axis_tilt
@@ -40,14 +40,20 @@ def sim() -> Iterator[Simulator]:
     s.close()
 
 
-def _pick_and_place(sim: Simulator, obj: str) -> list[tuple[str | None, Pose, list[float]]]:
+def _pick_and_place(
+    sim: Simulator, obj: str, scene: Scene | None = None, grasps_from_above: bool = False
+) -> list[tuple[str | None, Pose, list[float]]]:
     """Bind pick(obj) and place(obj) in one check, then plan and execute each from the
     observed world: (held, pose of obj, finger-to-obj distances) after each."""
-    scene = load_scene(SCENE)
+    scene = scene or load_scene(SCENE)
     sim.create(CreateWorld(run_id="r", scene=scene, seed=0))
     world: WorldState = observed_world(scene, sim.observe(RunRef(run_id="r")))
     actions = [Action(name="pick", args=[obj, "table"]), Action(name="place", args=[obj, "table"])]
-    reply = check(CheckRequest(state=world, actions=actions, seed=0))
+    reply = check(
+        CheckRequest(
+            state=world, actions=actions, seed=0, grasps_from_above=grasps_from_above
+        )
+    )
     assert reply.failure is None, reply.failure
     out = []
     for g in reply.geometry:

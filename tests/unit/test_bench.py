@@ -138,6 +138,18 @@ def _result(trial: Trial, ok: bool = True, planning: float = 1.0) -> RunResult:
     )
 
 
+def test_grasps_from_above_trials_are_other_trials() -> None:
+    """Beyond the paper: its trials get their own keys (the paper-faithful keys stay
+    as they were, so existing results files still resume) and carry the choice."""
+    plain = expand(TWO[:1], modes=("4",))[0]
+    above = expand(TWO[:1], modes=("4",), overrides=Overrides(grasps_from_above=True))[0]
+    assert plain.key == "clutter_table/15/problem_0|panda|h=4|0|-|-|-"
+    assert above.key == plain.key + "|grasps_from_above"
+    assert above.request().grasps_from_above and not plain.request().grasps_from_above
+    record = record_for(above, _result(above), 1.0, 2.0, 1.0)
+    assert record.grasps_from_above and record.key == above.key
+
+
 def test_resumption_skips_trials_already_in_the_file(tmp_path: Path) -> None:
     trials = expand(TWO, modes=("4",))
     out = tmp_path / "r.jsonl"

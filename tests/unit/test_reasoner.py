@@ -492,6 +492,37 @@ def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
     assert tool.rotation[2, 2] == pytest.approx(-math.sin(math.radians(35)), abs=1e-6)
 
 
+def test_grasps_from_above_are_asked_for_and_come_after_the_level_ones() -> None:
+    """clutter_table/35/problem_0, UR5: every level side grasp of object_0 touches a
+    neighbour; asked for, a grasp from above (steep, on the upper end) is free."""
+    from services.reasoner.context import ReasonerOptions
+
+    scene = load_scene("clutter_table/35/problem_0")
+    scene = scene.model_copy(update={"robot": scene.robot.model_copy(update={"name": "ur5"})})
+    ur5 = load_robot("ur5")
+    state = home_state(scene, ur5)
+    pick = [act("pick", "object_0")]
+    level = check(CheckRequest(state=state, actions=pick, seed=0))
+    assert level.failure is not None and level.failure.reason == "obstructed"
+    above = check(CheckRequest(state=state, actions=pick, seed=0, grasps_from_above=True))
+    assert above.failure is None, above.failure
+    pitch, height = ReasonerOptions().grasps_from_above[0]
+    obj = scene.object("object_0")
+    assert isinstance(obj.geometry, Cylinder)
+    tool = pose_to_se3(obj.pose) * pose_to_se3(above.geometry[0].grasp).inverse()
+    assert tool.rotation[2, 2] == pytest.approx(-math.sin(pitch), abs=1e-6)
+    top_offset = (height - 0.5) * obj.geometry.height
+    assert tool.translation[2] == pytest.approx(obj.pose.xyz[2] + top_offset, abs=1e-6)
+    # An outer cylinder with a free level grasp keeps it (the paper's grasp first).
+    free = check(
+        CheckRequest(state=state, actions=[act("pick", "object_3")], seed=0,
+                     grasps_from_above=True)
+    )
+    assert free.failure is None, free.failure
+    g = pose_to_se3(scene.object("object_3").pose) * pose_to_se3(free.geometry[0].grasp).inverse()
+    assert g.rotation[2, 2] == pytest.approx(0.0, abs=1e-6)
+
+
 def test_the_ur5_gripper_grasps_a_lying_cylinder_from_farther_back() -> None:
     """Its pads reach 0.019 m past the tool frame: the Panda's 6 mm stand-off puts
     them into the table, the next one clears it."""
