@@ -48,6 +48,36 @@ class IkOptions:
             raise ValueError("tolerances: must be > 0")
 
 
+def _linear_solver() -> Callable[[FloatArray, FloatArray], FloatArray]:
+    """`numpy.linalg.solve` for one square system, without its argument checks.
+
+    Of its ~8 us on the 6x6 damped system of each IK iteration (numpy 2.4), ~6 go to
+    checking and converting the arguments; the gufunc underneath does the work (the
+    same LAPACK gesv, so the same result) in ~2 us. It is private, so it is looked up
+    defensively and checked once; the public function is the fallback. The system is
+    J J^T + damping I, positive definite, so the checks had nothing to catch.
+    """
+    try:
+        from numpy.linalg import _umath_linalg
+
+        gufunc = _umath_linalg.solve1
+
+        def solve(a: FloatArray, b: FloatArray) -> FloatArray:
+            return np.asarray(gufunc(a, b, signature="dd->d"))
+
+        a, b = np.eye(2) * 2.0, np.ones(2)
+        if np.array_equal(solve(a, b), np.linalg.solve(a, b)):
+            return solve
+    except (ImportError, AttributeError, TypeError):
+        pass
+
+    def checked(a: FloatArray, b: FloatArray) -> FloatArray:
+        return np.asarray(np.linalg.solve(a, b), dtype=np.float64)
+
+    return checked
+
+
+_solve_linear = _linear_solver()
 DEFAULT_OPTIONS = IkOptions()
 # For a small move from a known solution (approach stand-off, lift): only the seed, so
 # the result stays on the seed's branch and the Cartesian move stays short in joints.
@@ -190,7 +220,7 @@ class IkSolver:
                     return None
             jac = pin.getFrameJacobian(model, data, fid, pin.LOCAL)[:, arm_v]
             jac = pin.Jlog6(error_frame.inverse()) @ jac
-            dq = jac.T @ np.linalg.solve(jac @ jac.T + options.damping * eye6, err)
+            dq = jac.T @ _solve_linear(jac @ jac.T + options.damping * eye6, err)
             step = float(np.abs(dq).max())
             if step > options.max_step:
                 dq *= options.max_step / step

@@ -403,3 +403,16 @@ def test_a_vertical_leg_rises_straight_up_keeping_the_orientation(robot: RobotMo
                      np.random.default_rng(0))
     assert stuck is not None and stuck[4] <= robot.lower[4] + 1e-6
     assert vertical_leg(solver, stuck, 0.35) is None
+
+
+def test_the_ik_linear_solve_gives_numpys_answer() -> None:
+    """The IK's unchecked solve (services.geometry.ik._linear_solver) is the same LAPACK
+    routine as numpy.linalg.solve: bit-identical on damped J J^T systems."""
+    from services.geometry.ik import _solve_linear
+
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        jac = rng.normal(size=(6, 7))
+        a = jac @ jac.T + 1e-3 * np.eye(6)
+        b = rng.normal(size=6)
+        assert np.array_equal(_solve_linear(a, b), np.linalg.solve(a, b))
