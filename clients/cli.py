@@ -186,8 +186,9 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     s.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     s.add_argument(
-        "--grasps-from-above", action="store_true",
-        help="beyond the paper: steep grasps of a cylinder's top when every side grasp is blocked",
+        "--grasps-from-above", choices=["never", "last_resort", "always"], default="last_resort",
+        help="beyond the paper: steep grasps of a cylinder's top when every side grasp is "
+        "blocked; as a last resort (default: when the run would fail otherwise), always or never",
     )
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")

@@ -15,7 +15,11 @@ from proto.scene import Pose, Scene
 ErrorCode = Literal["invalid_request", "infeasible", "timeout", "unavailable", "internal"]
 
 
-# Beyond the paper, off by default so the benchmarks compare like with like.
+# Beyond the paper's level side grasps: when all of an upright cylinder's are blocked,
+# grasps tilted steeply down onto its upper end are tried too. When a run uses them:
+# never; as a last resort, once the paper's grasps have led to a dead end that every
+# reset ran into again (the run would fail otherwise); or always.
+GraspsFromAbove = Literal["never", "last_resort", "always"]
 GRASPS_FROM_ABOVE_DOC = (
     "beyond the paper's level side grasps: when all of an upright cylinder's are "
     "blocked, also try grasps tilted steeply down onto its upper end"
@@ -251,7 +255,11 @@ class RunRequest(Message):
     perception_noise: Annotated[float, Field(ge=0, le=0.05)] | None = Field(
         default=None, description="std dev of perceived positions, metres"
     )
-    grasps_from_above: bool = Field(default=False, description=GRASPS_FROM_ABOVE_DOC)
+    grasps_from_above: GraspsFromAbove = Field(
+        default="last_resort",
+        description=GRASPS_FROM_ABOVE_DOC + ": never, as a last resort (when the paper's "
+        "grasps have led to a dead end the resets did not get out of), or always",
+    )
 
     @field_validator("horizon")
     @classmethod
@@ -294,6 +302,8 @@ class RunResult(Message):
     # Observations that differed from the prediction. In a static scene each one is a
     # disturbance the robot caused (an object knocked, tipped or dragged).
     mismatches: int = 0
+    # Whether grasps from above were in use when the run ended (RunRequest).
+    grasps_from_above: bool = False
     timing: Timing = Timing()
 
 

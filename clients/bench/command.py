@@ -81,8 +81,9 @@ def run_parser() -> argparse.ArgumentParser:
     ap.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     ap.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     ap.add_argument(
-        "--grasps-from-above", action="store_true",
-        help="beyond the paper's grasps (see RunRequest); best in an --out of its own",
+        "--grasps-from-above", choices=["never", "last_resort", "always"],
+        help="when grasps beyond the paper's are used (default: the request's, last_resort); "
+        "best in an --out of its own",
     )
     ap.add_argument(
         "--time-limit",

@@ -13,7 +13,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from proto.messages import Horizon, RunRequest
+from proto.messages import GraspsFromAbove, Horizon, RunRequest
 from proto.scene import Scene
 from services.common.scenarios import ScenarioError, load_scene, resolve, scenario_root
 
@@ -61,9 +61,9 @@ class Overrides:
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
-    # Not a perturbation but kept with them: beyond the paper's grasps, so its trials
-    # are other trials than the paper-faithful ones (RunRequest.grasps_from_above).
-    grasps_from_above: bool = False
+    # Not a perturbation but kept with them: when grasps beyond the paper's are used
+    # (RunRequest.grasps_from_above; None keeps the request's default).
+    grasps_from_above: GraspsFromAbove | None = None
 
     def __post_init__(self) -> None:
         for name in ("move_prob", "grasp_fail_prob"):
@@ -116,7 +116,11 @@ class Trial:
             move_prob=self.overrides.move_prob,
             grasp_fail_prob=self.overrides.grasp_fail_prob,
             perception_noise=self.overrides.perception_noise,
-            grasps_from_above=self.overrides.grasps_from_above,
+            **(
+                {"grasps_from_above": self.overrides.grasps_from_above}
+                if self.overrides.grasps_from_above is not None
+                else {}
+            ),
         )
 
 
@@ -132,15 +136,16 @@ def trial_key(
     move_prob: float | None,
     grasp_fail_prob: float | None,
     perception_noise: float | None,
-    grasps_from_above: bool = False,
+    grasps_from_above: str | None = None,
 ) -> str:
     def f(v: float | None) -> str:
         return "-" if v is None else repr(float(v))
 
     parts = [scenario, robot, mode, str(seed)]
     parts += [f(move_prob), f(grasp_fail_prob), f(perception_noise)]
-    # Appended only when set, so the keys of paper-faithful trials stay as they were.
-    return "|".join(parts + (["grasps_from_above"] if grasps_from_above else []))
+    # Appended only when set, so the keys of earlier trials stay as they were.
+    above = [] if grasps_from_above is None else [f"grasps_from_above={grasps_from_above}"]
+    return "|".join(parts + above)
 
 
 def natural_key(name: str) -> list[object]:

@@ -318,8 +318,14 @@ def render(
             for p in perturb
             if any(v is not None for v in p)
         )
-        if any(r.grasps_from_above for r in recs if r.benchmark == b.name):
-            over = "; ".join(x for x in (over, "grasps from above (beyond the paper)") if x)
+        policies = sorted(
+            {r.grasps_from_above for r in recs if r.benchmark == b.name and r.grasps_from_above}
+        )
+        used = sum(r.used_grasps_from_above for r in recs if r.benchmark == b.name)
+        if policies or used:
+            above = (f"grasps from above: {', '.join(map(str, policies)) or 'last_resort'}, "
+                     f"in use at the end of {used} trials (beyond the paper; README)")
+            over = "; ".join(x for x in (over, above) if x)
         lines += ["", f"## {b.title} (`{b.name}`)", ""]
         if over:
             lines += [over, ""]

@@ -55,7 +55,7 @@ class TrialRecord(BaseModel):
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
-    grasps_from_above: bool = False
+    grasps_from_above: str | None = None  # the override, if any (Overrides)
     time_limit_s: float
     status: str
     message: str = ""
@@ -66,6 +66,7 @@ class TrialRecord(BaseModel):
     perturbations: int = 0
     grasp_failures: int = 0
     mismatches: int = 0  # observations that differed from the prediction
+    used_grasps_from_above: bool = False  # RunResult.grasps_from_above
     task_planning_s: float = 0.0
     reasoning_s: float = 0.0
     motion_planning_s: float = 0.0
@@ -133,6 +134,7 @@ def record_for(
         perturbations=result.perturbations,
         grasp_failures=result.grasp_failures,
         mismatches=result.mismatches,
+        used_grasps_from_above=result.grasps_from_above,
         task_planning_s=t.task_planning_s,
         reasoning_s=t.reasoning_s,
         motion_planning_s=t.motion_planning_s,

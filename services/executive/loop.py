@@ -28,6 +28,7 @@ from proto.messages import (
     ExecuteReply,
     ExecuteRequest,
     Failure,
+    GraspsFromAbove,
     MotionReply,
     MotionRequest,
     Observation,
@@ -97,7 +98,7 @@ class RunSettings:
     # A place is executed in two legs, with a look at the grasp between (see
     # Run._carry); rebound when the object turned more than this (rad) in the hand.
     check_grasp_before_release: bool = True
-    grasps_from_above: bool = False  # CheckRequest.grasps_from_above
+    grasps_from_above: GraspsFromAbove = "last_resort"  # RunRequest.grasps_from_above
     grasp_drift_tolerance: float = 0.035
 
 
@@ -135,6 +136,7 @@ class Run:
         self.mismatches = 0
         self._t0 = 0.0
         self._fruitless = 0
+        self.from_above = settings.grasps_from_above == "always"
 
     # ------------------------------------------------------------ plumbing
 
@@ -199,6 +201,10 @@ class Run:
             ):
                 self._reset(f"no plan under {len(self.kb.facts)} learned predicates")
                 continue
+            if reply.status == "unsolvable" and self._last_resort(
+                f"no plan under {len(self.kb.facts)} learned predicates"
+            ):
+                continue
             break
         if reply.status != "solved":
             raise RunFailed(
@@ -221,7 +227,7 @@ class Run:
             hints=hints,
             seed=self._seed(),
             protected=sorted(self.protected),
-            grasps_from_above=self.settings.grasps_from_above,
+            grasps_from_above=self.from_above,
         )
         with self._timed("reasoning_s"):
             reply = self.w.check(req)
@@ -279,6 +285,27 @@ class Run:
         )
         self._forget()
 
+    def _last_resort(self, why: str) -> bool:
+        """Where the paper's grasps have led to a dead end every reset ran into again (in
+        dense clutter, cylinders whose level grasps each touch the other), turn grasps
+        from above on, once, if the request allows it as a last resort: everything is
+        forgotten and the resets count afresh. False when the run is to fail instead."""
+        if self.settings.grasps_from_above != "last_resort" or self.from_above:
+            return False
+        self.from_above = True
+        self._resets = 0
+        self._fruitless = 0
+        self.replans += 1
+        self.emit(
+            "replan",
+            f"{why} after {self.settings.max_resets} resets: grasps from above are tried "
+            "from now on (last resort), everything learned is forgotten",
+            reason="dead_end",
+            added=[],
+        )
+        self._forget()
+        return True
+
     def _forget(self, keep_cache: bool = False) -> None:
         """Drop the knowledge base and what was derived with it (the IK cache too,
         unless kept: its hints are re-checked against the world anyway)."""
@@ -310,6 +337,9 @@ class Run:
             if self._fruitless > self.settings.max_fruitless_failures:
                 if self._resets < self.settings.max_resets:
                     self._reset(f"{failure.reason} at {failure.action} and nothing left to learn")
+                    return
+                dead_end = f"{failure.reason} at {failure.action}, nothing left to learn"
+                if self._last_resort(dead_end):
                     return
                 raise RunFailed(f"{failure.reason} at {failure.action} and nothing left to learn")
         self.emit(
@@ -479,6 +509,7 @@ class Run:
             perturbations=self.perturbations,
             grasp_failures=self.grasp_failures,
             mismatches=self.mismatches,
+            grasps_from_above=self.from_above,
             timing=self.timing,
         )
         self.emit("run_finished", f"{status}: {message}", result=result.model_dump())

@@ -47,7 +47,7 @@ def test_a_grasp_from_above_holds_and_sets_the_cylinder_down_upright(sim: Simula
 
 
 def test_solve_passes_the_choice_to_the_reasoner() -> None:
-    code, out = _solve(RING, "--robot", "ur5", "--horizon", "4", "--grasps-from-above")
+    code, out = _solve(RING, "--robot", "ur5", "--horizon", "4", "--grasps-from-above", "always")
     assert code == 0 and out["status"] == "succeeded", out
     # Reached from above at once; with the paper's grasps alone it needs objects moved.
     assert out["actions"] == ["pick(object_0, table)"], out["actions"]

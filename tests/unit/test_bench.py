@@ -139,15 +139,19 @@ def _result(trial: Trial, ok: bool = True, planning: float = 1.0) -> RunResult:
 
 
 def test_grasps_from_above_trials_are_other_trials() -> None:
-    """Beyond the paper: its trials get their own keys (the paper-faithful keys stay
-    as they were, so existing results files still resume) and carry the choice."""
+    """Beyond the paper: a policy set on the bench keys its trials apart (the keys
+    without one stay as they were, so existing results files still resume), goes into
+    the request, and the record says whether the run ended using them."""
     plain = expand(TWO[:1], modes=("4",))[0]
-    above = expand(TWO[:1], modes=("4",), overrides=Overrides(grasps_from_above=True))[0]
+    above = expand(TWO[:1], modes=("4",), overrides=Overrides(grasps_from_above="always"))[0]
     assert plain.key == "clutter_table/15/problem_0|panda|h=4|0|-|-|-"
-    assert above.key == plain.key + "|grasps_from_above"
-    assert above.request().grasps_from_above and not plain.request().grasps_from_above
-    record = record_for(above, _result(above), 1.0, 2.0, 1.0)
-    assert record.grasps_from_above and record.key == above.key
+    assert above.key == plain.key + "|grasps_from_above=always"
+    assert above.request().grasps_from_above == "always"
+    assert plain.request().grasps_from_above == "last_resort"  # the request's default
+    result = _result(above).model_copy(update={"grasps_from_above": True})
+    record = record_for(above, result, 1.0, 2.0, 1.0)
+    assert record.grasps_from_above == "always" and record.used_grasps_from_above
+    assert record.key == above.key
 
 
 def test_resumption_skips_trials_already_in_the_file(tmp_path: Path) -> None:

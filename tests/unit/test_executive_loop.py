@@ -360,7 +360,9 @@ class Ring(ScriptedWorld):
 
 
 def test_a_recurring_cycle_resets_instead_of_being_broken_again() -> None:
-    result, events = _run(Ring(), horizon=4, max_resets=2, max_iterations=200)
+    result, events = _run(
+        Ring(), horizon=4, max_resets=2, max_iterations=200, grasps_from_above="never"
+    )
     assert result.status == "failed"
     breaks = [m for k, m in events if k == "replan" and "form a cycle" in m]
     recurs = [m for k, m in events if k == "replan" and "recur" in m]
@@ -422,3 +424,46 @@ def test_baseline_restarts_when_a_set_down_was_bound_again() -> None:
     result, events = _run(TurnsInTheHand(), baseline=True)
     assert result.status == "succeeded"
     assert any(k == "replan" and "bound again on the way" in m for k, m in events)
+
+
+class BlockEachOther(ScriptedWorld):
+    """object_0 and object_4 block each other's every level grasp (a ring in dense
+    clutter); with grasps from above, object_0 can be picked at once."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.from_above: list[bool] = []
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        self.from_above.append(req.grasps_from_above)
+        a = req.actions[0]
+        if req.grasps_from_above or a.args[0] not in ("object_0", "object_4"):
+            return super().check(req)
+        other = "object_4" if a.args[0] == "object_0" else "object_0"
+        fail = Failure(
+            action_index=0, action=a, reason="obstructed", obstructors=[other], target=a.args[0]
+        )
+        return CheckReply(geometry=[], failure=fail)
+
+    def plan(self, req: PlanRequest) -> PlanReply:
+        blocked = {f.args[0] for f in req.init if f.name == "obstructs"}
+        if {"object_0", "object_4"} <= blocked:
+            self.plans.append(req)
+            return PlanReply(status="unsolvable", plan=[])
+        return super().plan(req)
+
+
+def test_a_dead_end_turns_grasps_from_above_on_as_a_last_resort() -> None:
+    world = BlockEachOther()
+    result, events = _run(world, horizon=4)
+    assert result.status == "succeeded", result.message
+    assert result.grasps_from_above and result.actions[-1] == "pick(object_0, table)"
+    assert not world.from_above[0] and world.from_above[-1]  # the paper's grasps first
+    assert any("last resort" in msg for kind, msg in events if kind == "replan")
+    # Never: the same dead end fails the run; always: from the first check on.
+    never, _ = _run(BlockEachOther(), horizon=4, grasps_from_above="never")
+    assert never.status == "failed" and not never.grasps_from_above
+    always = BlockEachOther()
+    first, _ = _run(always, horizon=4, grasps_from_above="always")
+    assert first.status == "succeeded" and all(always.from_above)
+    assert not any("object_4" in a for a in first.actions)
