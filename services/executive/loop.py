@@ -298,7 +298,7 @@ class Run:
         self.replans += 1
         self.emit(
             "replan",
-            f"{why} after {self.settings.max_resets} resets: grasps from above are tried "
+            f"{why} after {self._resets} resets: grasps from above are tried "
             "from now on (last resort), everything learned is forgotten",
             reason="dead_end",
             added=[],
