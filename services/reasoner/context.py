@@ -87,6 +87,7 @@ class BindContext:
     protected: tuple[str, ...] = ()  # objects named as obstructors only as a last resort
     corridor_to: tuple[float, float] | None = None  # where the goal's object stands
     grasps_from_above: tuple[tuple[float, float], ...] = ()  # as the request asks
+    highest_grasps_first: bool = False  # a pick bound again for a set-down out of reach
 
     def fail(
         self,

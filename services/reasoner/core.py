@@ -81,6 +81,20 @@ def _blocking_placement(
     return None
 
 
+def _pick_to_raise(failure: Failure, actions: list[Action], index: int) -> int | None:
+    """The earlier action of this check that picked the object a failed set-down holds,
+    when nothing movable is to blame (no IK solution with the grasp it was picked with,
+    or only fixed things in the way): picked higher up, the arm reaches farther."""
+    if failure.action.name not in PLACE_ACTIONS or failure.obstructors:
+        return None
+    obj = failure.action.args[0]
+    for j in range(index - 1, -1, -1):
+        a = actions[j]
+        if a.name in PICK_ACTIONS and a.args[0] == obj:
+            return j
+    return None
+
+
 def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> CheckReply:
     """Bind `request.actions` in order; see the module docstring."""
     started = time.perf_counter()
@@ -101,6 +115,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
     snapshots: dict[int, tuple[dict[str, Pose], FloatArray, HeldObject | None]] = {}
     redraws: dict[int, int] = {}
     avoid: dict[int, tuple[tuple[float, float], ...]] = {}
+    raised: set[int] = set()  # picks bound again with the highest grasps first
     index = 0
     while index < len(request.actions):
         action = request.actions[index]
@@ -111,7 +126,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             rng=_rng(request.seed, index, redraws.get(index, 0)),
             options=options,
             max_grasps=request.max_grasps,
-            hints=request.hints if index not in redraws else [],
+            hints=request.hints if index not in redraws and index not in raised else [],
             index=index,
             action=action,
             counters=counters,
@@ -120,6 +135,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             protected=tuple(request.protected),
             corridor_to=_goal_xy(world),
             grasps_from_above=options.grasps_from_above if request.grasps_from_above else (),
+            highest_grasps_first=index in raised,
         )
         result = _bind(ctx, world, action, ik)
         if isinstance(result, Failure):
@@ -133,6 +149,15 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
                 world.restore(snapshots[j])
                 del geometry[j:]
                 index = j
+                continue
+            k = _pick_to_raise(result, request.actions, index)
+            if k is not None and k not in raised:
+                # E.g. a goal slot at the edge of the reach, for an object a perturbation
+                # moved near the robot, where a mid-height grasp was the first to fit.
+                raised.add(k)
+                world.restore(snapshots[k])
+                del geometry[k:]
+                index = k
                 continue
             failure = result
             break

@@ -196,7 +196,9 @@ def bind_pick(
     def grasp_free(q: FloatArray) -> bool:
         return free.is_valid(q, ignore=(obj_id,))
 
-    heights = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
+    heights: tuple[float, ...] = (grasps.GRASP_HEIGHT_FRACTION, *grasps.FALLBACK_HEIGHT_FRACTIONS)
+    if ctx.highest_grasps_first:
+        heights = tuple(sorted(heights, reverse=True))
     level = [
         (h, s, p, yaw)
         for h in heights
@@ -209,7 +211,8 @@ def bind_pick(
     upright = standoffs == (0.0,)
     above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
     for order, (height, standoff, pitch, yaw) in enumerate(level + above):
-        # A higher level grasp is tried only while no grasp below it had any IK solution.
+        # The next height is tried only while no grasp at the one before had any IK
+        # solution (higher after lower, or lower after higher when the highest come first).
         if order < len(level) and height != heights[0] and solved > 0:
             continue
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)

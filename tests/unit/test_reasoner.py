@@ -537,3 +537,24 @@ def test_the_ur5_gripper_grasps_a_lying_cylinder_from_farther_back() -> None:
     axis = frame.rotation[:, 2]
     off_axis = off - (off @ axis) * axis
     assert float(np.linalg.norm(off_axis)) == pytest.approx(grasps.LYING_STANDOFFS[1], abs=1e-3)
+
+
+def test_a_set_down_out_of_reach_backtracks_to_a_higher_grasp(robot: RobotModel) -> None:
+    """non_monotonic/8_cylinders' goal slot surface_11 is 0.922 m out, past where the
+    Panda reaches at mid-height. Moved near the robot (as a perturbation does),
+    object_3 has mid-height grasps; the stack then finds no IK solution with the grasp
+    it was picked with, and the check picks it again, highest grasps first."""
+    scene = load_scene("non_monotonic/8_cylinders")
+    scene = moved(scene, "object_3", 0.45 - 0.9, 0.45 - 0.2)  # near the robot
+    scene = moved(scene, "object_7", 0.3, -1.1)  # its red neighbour, out of the way
+    actions = [act("pick", "object_3"), act("stack", "object_3", "surface_11")]
+    reply = check(CheckRequest(state=home_state(scene, robot), actions=actions, seed=0))
+    assert reply.failure is None, reply.failure
+    obj = scene.object("object_3")
+    tool = pose_to_se3(obj.pose) * pose_to_se3(reply.geometry[0].grasp).inverse()
+    assert tool.translation[2] > obj.pose.xyz[2] + 0.03  # above mid-height
+    # With the grasp a mid-height pick gives, the slot has no IK solution at all.
+    alone = check(CheckRequest(state=home_state(scene, robot), actions=actions[:1], seed=0))
+    assert alone.failure is None
+    mid = pose_to_se3(obj.pose) * pose_to_se3(alone.geometry[0].grasp).inverse()
+    assert mid.translation[2] == pytest.approx(obj.pose.xyz[2], abs=1e-6)
