@@ -41,6 +41,19 @@ class Knowledge:
             # o cannot be picked before it is put down: dead ends both. The placement
             # is drawn afresh on the retry instead.
             return new
+        if (
+            failure.reason == "no_placement"
+            and not failure.obstructors
+            and failure.target in slots
+            and failure.action.name in ("place", "stack")
+        ):
+            # Nothing movable is to blame (no IK solution with any grasp the check
+            # tried, or only fixed things in the way): another slot, then.
+            fact = Fact(name="cannotStack", args=[failure.action.args[0], failure.target])
+            if str(fact) not in self._facts:
+                self._facts[str(fact)] = fact
+                new.append(fact)
+            return new
         for o in failure.obstructors:
             if o == failure.target:
                 continue

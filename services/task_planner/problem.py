@@ -52,6 +52,7 @@ DOMAINS: dict[str, DomainSpec] = {
             "inHand": _IN_HAND,
             "obstructs": _OBSTRUCTS,
             "leaveClear": FactSpec("leave-clear", ("slot", "object")),
+            "cannotStack": FactSpec("cannot-stack", ("object", "slot")),
             # `slot(s)` marks surface s as a one-object slot (stack/unstack); it becomes
             # the PDDL type of s, not an atom.
             "slot": FactSpec("slot", ("surface",), static=True),

@@ -467,3 +467,28 @@ def test_a_dead_end_turns_grasps_from_above_on_as_a_last_resort() -> None:
     first, _ = _run(always, horizon=4, grasps_from_above="always")
     assert first.status == "succeeded" and all(always.from_above)
     assert not any("object_4" in a for a in first.actions)
+
+
+def test_a_set_down_with_nobody_to_blame_is_learned_as_cannot_stack() -> None:
+    from proto.messages import WorldState
+    from services.executive.knowledge import Knowledge
+
+    scene = load_scene("non_monotonic/8_cylinders")
+    world = WorldState(scene=scene, q=Q)
+    out_of_reach = Failure(
+        action_index=1,
+        action=Action(name="stack", args=["object_7", "surface_11"]),
+        reason="no_placement",
+        obstructors=[],
+        target="surface_11",
+    )
+    kb = Knowledge()
+    assert [str(f) for f in kb.learn(out_of_reach, world)] == ["(cannotStack object_7 surface_11)"]
+    assert kb.learn(out_of_reach, world) == []  # known already: a retry, not news
+    kb.executed(Action(name="unstack", args=["object_7", "surface_15"]))
+    assert len(kb.facts) == 1  # not undone by lifting the object
+    # On the open table nothing is learned: the placement is drawn again instead.
+    on_table = out_of_reach.model_copy(
+        update={"action": Action(name="place", args=["object_7", "table"]), "target": "table"}
+    )
+    assert Knowledge().learn(on_table, world) == []

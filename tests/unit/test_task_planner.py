@@ -356,3 +356,32 @@ def test_leave_clear_needs_a_slot() -> None:
     bad_arg = r"^init\[\d+\]\.args\[0\]: 'table' is not in the surfaces marked slot"
     with pytest.raises(ValueError, match=bad_arg):
         solve(request)
+
+
+def test_cannot_stack_sends_the_object_to_another_slot() -> None:
+    # object_1 must leave surface_1 (it blocks object_0) and has two free slots to
+    # go to; the reasoner found none of its set-downs on surface_2 feasible.
+    def request(extra: list[Fact]) -> PlanRequest:
+        return PlanRequest(
+            domain="non_monotonic",
+            objects=["object_0", "object_1"],
+            surfaces=["surface_0", "surface_1", "surface_2", "surface_3"],
+            init=[
+                *(fact("slot", f"surface_{k}") for k in range(4)),
+                fact("on", "object_0", "surface_0"),
+                fact("on", "object_1", "surface_1"),
+                fact("obstructs", "object_1", "object_0"),
+                *extra,
+            ],
+            goal=[fact("on", "object_0", "surface_1")],
+        )
+
+    learned = solve(request([fact("cannotStack", "object_1", "surface_2")]))
+    assert learned.status == "solved"
+    assert Action(name="stack", args=["object_1", "surface_2"]) not in learned.plan
+    assert Action(name="stack", args=["object_1", "surface_3"]) in learned.plan
+    both = [fact("cannotStack", "object_1", f"surface_{k}") for k in (2, 3)]
+    around = solve(request(both))  # by way of object_0's slot, once it is free
+    assert around.status == "solved"
+    assert not any(a.name == "stack" and a.args[0] == "object_1"
+                   and a.args[1] in ("surface_2", "surface_3") for a in around.plan)

@@ -7,6 +7,7 @@
 ;   inHand(a)             (in-hand a)         the gripper holds a
 ;   obstructs(o, x)       (obstructs o x)     o blocks reaching object, surface or slot x
 ;   leaveClear(s, o)      (leave-clear s o)   keep slot s empty until o has been lifted
+;   cannotStack(o, s)     (cannot-stack o s)  the reasoner found no way to set o on s
 ;   slot(s)               s is typed `slot`   (static; every other surface is `surface`)
 ; Objects of a PlanRequest are typed `movable`.
 ; Bookkeeping that problem.py derives from the facts: (hand-empty) iff no inHand fact;
@@ -21,6 +22,9 @@
 ;   offering it would let the planner use other cylinders as temporary stands;
 ; - pick also deletes (leave-clear s a): a lifted from a plain surface has been
 ;   reached just as much as one unstacked from a slot;
+; - cannotStack is ours: a set-down with nothing movable to blame (the slot is out of
+;   reach with every grasp the check tried) taught the planner nothing, and it chose
+;   the same slot for a temporary placement again after every reset;
 ; - "nothing in hand" and "nothing on slot b" are the atoms (hand-empty) and (free b)
 ;   rather than negated quantifiers: Fast Downward turns those into axioms over
 ;   multi-valued variables whose exact negation in the FF heuristic grows
@@ -36,7 +40,8 @@
     (hand-empty)
     (free ?s - slot)
     (obstructs ?o - movable ?x - thing)
-    (leave-clear ?s - slot ?o - movable))
+    (leave-clear ?s - slot ?o - movable)
+    (cannot-stack ?o - movable ?s - slot))
 
   (:action pick
     :parameters (?a - movable ?b - surface)
@@ -73,6 +78,7 @@
     :parameters (?a - movable ?b - slot)
     :precondition (and (in-hand ?a)
                        (free ?b)
+                       (not (cannot-stack ?a ?b))
                        (not (exists (?o - movable) (leave-clear ?b ?o)))
                        (not (exists (?o - movable) (obstructs ?o ?b))))
     :effect (and (not (in-hand ?a))
