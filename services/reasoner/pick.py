@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -210,7 +211,21 @@ def bind_pick(
     # a lying cylinder has its own grasps from above among its side grasps.
     upright = standoffs == (0.0,)
     above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
-    for order, (height, standoff, pitch, yaw) in enumerate(level + above):
+    def sweep() -> Iterator[tuple[float, float, float, float]]:
+        yield from level
+        yield from above
+        if solved == 0 and upright:
+            # At the edge of the reach (non_monotonic/8_cylinders' slots are 0.93 m out)
+            # only a few degrees of yaw have an IK solution, and then only high up:
+            # for the Panda, 142-148 and 180 degrees of 180 yaws tried there at 0.9 of
+            # the height. The 40 samples can miss them all; when they did, the yaws
+            # between them are tried at the highest grasp, 3 degrees apart.
+            step = 2.0 * np.pi / len(yaws)
+            for yaw in yaws:
+                for third in (1.0, 2.0):
+                    yield (max(heights), 0.0, 0.0, float(yaw + third * step / 3.0))
+
+    for order, (height, standoff, pitch, yaw) in enumerate(sweep()):
         # The next height is tried only while no grasp at the one before had any IK
         # solution (higher after lower, or lower after higher when the highest come first).
         if order < len(level) and height != heights[0] and solved > 0:

@@ -558,3 +558,23 @@ def test_a_set_down_out_of_reach_backtracks_to_a_higher_grasp(robot: RobotModel)
     assert alone.failure is None
     mid = pose_to_se3(obj.pose) * pose_to_se3(alone.geometry[0].grasp).inverse()
     assert mid.translation[2] == pytest.approx(obj.pose.xyz[2], abs=1e-6)
+
+
+def test_at_the_edge_of_the_reach_the_yaws_between_the_samples_are_tried(
+    robot: RobotModel,
+) -> None:
+    """non_monotonic/8_cylinders' object_0 stands 0.93 m out: the Panda reaches it only
+    high up and from a few degrees of yaw, which seed 0's 40 samples all miss."""
+    scene = load_scene("non_monotonic/8_cylinders")
+    actions = [act("unstack", "object_0", "surface_4")]
+    for seed in range(8):
+        reply = check(CheckRequest(state=home_state(scene, robot), actions=actions, seed=seed))
+        assert reply.failure is None or reply.failure.reason == "obstructed", reply.failure
+    reply = check(CheckRequest(state=home_state(scene, robot), actions=actions, seed=0))
+    assert reply.failure is None, reply.failure
+    obj = scene.object("object_0")
+    tool = pose_to_se3(obj.pose) * pose_to_se3(reply.geometry[0].grasp).inverse()
+    top = grasps.FALLBACK_HEIGHT_FRACTIONS[-1]
+    assert tool.translation[2] == pytest.approx(
+        obj.pose.xyz[2] + (top - 0.5) * obj.geometry.height, abs=1e-6  # type: ignore[union-attr]
+    )
