@@ -50,6 +50,7 @@ from services.executive.state import (
     observed_world,
     plan_request,
     predicted_world,
+    support_of,
 )
 from services.geometry.transforms import axis_tilt
 
@@ -209,6 +210,7 @@ class Run:
         if reply.status != "solved":
             raise RunFailed(
                 f"task planner: {reply.status} with {len(self.kb.facts)} failure predicates"
+                + _unsupported(world)
             )
         self.emit(
             "task_plan",
@@ -615,3 +617,15 @@ def _world_at_failure(world: WorldState, checked: CheckReply) -> WorldState:
     for g in checked.geometry:
         world = predicted_world(world, g)
     return world
+
+
+def _unsupported(world: WorldState) -> str:
+    """Why a plan may not exist whatever was learned: objects on no surface at all
+    (knocked off the table, or lying across others), which no action can pick."""
+    held = world.held.object_id if world.held else None
+    lost = [
+        f"{o.id} at ({o.pose.xyz[0]:.2f}, {o.pose.xyz[1]:.2f}, {o.pose.xyz[2]:.2f})"
+        for o in world.scene.objects
+        if o.id != held and support_of(world.scene, o.pose) is None
+    ]
+    return f"; on no surface: {', '.join(lost)}" if lost else ""

@@ -492,3 +492,15 @@ def test_a_set_down_with_nobody_to_blame_is_learned_as_cannot_stack() -> None:
         update={"action": Action(name="place", args=["object_7", "table"]), "target": "table"}
     )
     assert Knowledge().learn(on_table, world) == []
+
+
+def test_a_dead_end_names_the_objects_on_no_surface() -> None:
+    from proto.messages import WorldState
+    from services.executive.loop import _unsupported
+
+    world = WorldState(scene=SCENE, q=Q)
+    assert _unsupported(world) == ""
+    fallen = SCENE.model_copy(deep=True)
+    fallen.object("object_3").pose = Pose(xyz=(0.36, -1.68, -0.74))  # on the floor
+    message = _unsupported(WorldState(scene=fallen, q=Q))
+    assert message == "; on no surface: object_3 at (0.36, -1.68, -0.74)"
