@@ -211,6 +211,7 @@ def bind_pick(
     # a lying cylinder has its own grasps from above among its side grasps.
     upright = standoffs == (0.0,)
     above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
+
     def sweep() -> Iterator[tuple[float, float, float, float]]:
         yield from level
         yield from above
