@@ -31,8 +31,8 @@ class ReasonerOptions:
     # clutter_table/35/problem_0 (UR5), whose level grasps block each other in a ring
     # (object_14 needs object_24 moved and object_24 needs object_14 moved, in all 5
     # horizons the run ended with no plan): at (1.2, 0.9) the goal's object_0 and
-    # four of its five neighbours have a free grasp; at (0.5, 0.5) none, at
-    # (1.0, 0.85) one. Used when the request asks (CheckRequest.grasps_from_above).
+    # three of the four neighbours tried have a free grasp; at (0.5, 0.5) none of
+    # the five, at (1.0, 0.85) one. Used when the request asks (CheckRequest.grasps_from_above).
     grasps_from_above: tuple[tuple[float, float], ...] = ((1.2, 0.9),)  # if asked for
     # Placement spots: candidates drawn per place, and how many are tried with IK.
     placement_samples: int = 400
