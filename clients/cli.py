@@ -17,7 +17,15 @@ from pydantic import ValidationError
 
 from clients.local import LocalStack
 from proto.keys import events_key
-from proto.messages import Ack, Horizon, RunEvent, RunRequest, RunResult, StartRun
+from proto.messages import (
+    GRASPS_FROM_ABOVE_CHOICES,
+    Ack,
+    Horizon,
+    RunEvent,
+    RunRequest,
+    RunResult,
+    StartRun,
+)
 from services.common.bus import Client, ServiceError
 from services.common.scenarios import ScenarioError, scene_for
 
@@ -186,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     s.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     s.add_argument(
-        "--grasps-from-above", choices=["never", "last_resort", "always"], default="last_resort",
+        "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES, default="last_resort",
         help="beyond the paper: steep grasps of a cylinder's top when every side grasp is "
         "blocked; as a last resort (default: when the run would fail otherwise), always or never",
     )

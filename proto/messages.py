@@ -6,7 +6,7 @@ any replica can answer it.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, get_args
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator
 
@@ -20,6 +20,7 @@ ErrorCode = Literal["invalid_request", "infeasible", "timeout", "unavailable", "
 # never; as a last resort, once the paper's grasps have led to a dead end that every
 # reset ran into again (the run would fail otherwise); or always.
 GraspsFromAbove = Literal["never", "last_resort", "always"]
+GRASPS_FROM_ABOVE_CHOICES: tuple[str, ...] = get_args(GraspsFromAbove)
 GRASPS_FROM_ABOVE_DOC = (
     "beyond the paper's level side grasps: when all of an upright cylinder's are "
     "blocked, also try grasps tilted steeply down onto its upper end"

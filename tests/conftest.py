@@ -1,4 +1,5 @@
-"""Shared fixtures: a real Zenoh router on loopback, and services as real processes."""
+"""Shared fixtures: a real Zenoh router on loopback, services as real processes, and a
+PyBullet simulator in this process."""
 
 from __future__ import annotations
 
@@ -17,8 +18,16 @@ import zenoh
 from clients.local import free_port
 from services.common.bus import Client
 from services.common.config import BusConfig
+from services.simulator import Simulator
 
 LOG_DIR = Path(".cache") / "test-logs"
+
+
+@pytest.fixture
+def sim() -> Iterator[Simulator]:
+    s = Simulator()
+    yield s
+    s.close()
 
 
 @pytest.fixture()

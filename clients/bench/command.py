@@ -34,6 +34,7 @@ from clients.bench.runner import (
     pending,
     run_trials,
 )
+from proto.messages import GRASPS_FROM_ABOVE_CHOICES
 from services.common.scenarios import ScenarioError
 
 # Measured on 2 cores, the 15-cylinder static grid (docs/results/layouts.md).
@@ -81,7 +82,7 @@ def run_parser() -> argparse.ArgumentParser:
     ap.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     ap.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     ap.add_argument(
-        "--grasps-from-above", choices=["never", "last_resort", "always"],
+        "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES,
         help="when grasps beyond the paper's are used (default: the request's, last_resort); "
         "best in an --out of its own",
     )

@@ -3,7 +3,7 @@ reasoner and the motion planner, kept true as actions execute."""
 
 from __future__ import annotations
 
-from proto.messages import Action, Fact, Failure, WorldState
+from proto.messages import PLACE_ACTIONS, Action, Fact, Failure, WorldState
 from services.executive.state import support_of
 
 
@@ -45,7 +45,7 @@ class Knowledge:
             failure.reason == "no_placement"
             and not failure.obstructors
             and failure.target in slots
-            and failure.action.name in ("place", "stack")
+            and failure.action.name in PLACE_ACTIONS
         ):
             # Nothing movable is to blame (no IK solution with any grasp the check
             # tried, or only fixed things in the way): another slot, then.

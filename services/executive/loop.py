@@ -294,13 +294,12 @@ class Run:
         forgotten and the resets count afresh. False when the run is to fail instead."""
         if self.settings.grasps_from_above != "last_resort" or self.from_above:
             return False
+        spent, self._resets, self._fruitless = self._resets, 0, 0
         self.from_above = True
-        self._resets = 0
-        self._fruitless = 0
         self.replans += 1
         self.emit(
             "replan",
-            f"{why} after {self._resets} resets: grasps from above are tried "
+            f"{why} after {spent} resets: grasps from above are tried "
             "from now on (last resort), everything learned is forgotten",
             reason="dead_end",
             added=[],

@@ -6,9 +6,6 @@ the choice on to the reasoner."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
-
-import pytest
 
 from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
@@ -18,13 +15,6 @@ from tests.e2e.test_knocked_over import _pick_and_place
 from tests.e2e.test_solve import _solve
 
 RING = "clutter_table/35/problem_0"  # object_0's level grasps all touch a neighbour
-
-
-@pytest.fixture
-def sim() -> Iterator[Simulator]:
-    s = Simulator()
-    yield s
-    s.close()
 
 
 def _ur5_ring() -> Scene:

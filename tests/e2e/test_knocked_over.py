@@ -6,10 +6,7 @@ run in which every released object stays where it was set down."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
-
-import pytest
 
 from proto.messages import (
     Action,
@@ -31,13 +28,6 @@ from tests.e2e.test_changing import _solve
 
 SCENE = "tests/e2e/scenes/knocked_over.yaml"
 UPRIGHT = Pose()
-
-
-@pytest.fixture
-def sim() -> Iterator[Simulator]:
-    s = Simulator()
-    yield s
-    s.close()
 
 
 def _pick_and_place(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from typing import Literal
 
 import numpy as np
@@ -29,13 +29,6 @@ from services.simulator.urdf import pybullet_urdf
 Vec = npt.NDArray[np.float64]
 EMPTY = Trajectory(t=[], q=[])
 HOME = np.array(PANDA.home)
-
-
-@pytest.fixture
-def sim() -> Iterator[Simulator]:
-    s = Simulator()
-    yield s
-    s.close()
 
 
 def lone_cylinder_scene() -> Scene:
