@@ -26,7 +26,8 @@ SAFETY_MARGIN = 0.005
 SELF = "self"
 
 
-def _inflated(shape: Box | Cylinder, margin: float) -> coal.CollisionGeometry:
+def inflated(shape: Box | Cylinder, margin: float) -> coal.CollisionGeometry:
+    """The coal shape of `shape` grown by `margin` on every side."""
     if isinstance(shape, Cylinder):
         return coal.Cylinder(shape.radius + margin, shape.height + 2.0 * margin)
     return coal.Box(*(s + 2.0 * margin for s in shape.size))
@@ -261,13 +262,13 @@ class CollisionWorld:
             moving.append(self._held_geom)
         obstacles: list[tuple[str, pin.SE3, coal.CollisionGeometry, bool]] = []
         for s in self._surfaces.values():
-            obstacles.append((s.id, pose_to_se3(s.pose), _inflated(Box(size=s.size), self._margin),
+            obstacles.append((s.id, pose_to_se3(s.pose), inflated(Box(size=s.size), self._margin),
                               True))
         for o in self._objects.values():
             if held is not None and o.id == held.object_id:
                 continue
             obstacles.append((o.id, pose_to_se3(self._poses[o.id]),
-                              _inflated(o.geometry, self._margin), False))
+                              inflated(o.geometry, self._margin), False))
         for oid, pose, geometry, is_surface in obstacles:
             gid = gm.addGeometryObject(
                 pin.GeometryObject(f"obstacle:{oid}", 0, 0, self._base_inv * pose, geometry)

@@ -40,7 +40,9 @@ from services.geometry.ik import IkSolver
 from services.geometry.lift import clear_tool_z, highest_top
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
+from services.motion_planner import clearance as room
 from services.motion_planner import rrt
+from services.motion_planner.clearance import CarryClearance
 from services.motion_planner.overhead import over_the_top
 from services.motion_planner.smoothing import (
     DEFAULT_CHECK_STEP,
@@ -86,6 +88,10 @@ MAX_CARRY_TILT = 0.3
 CARRY_TILT_SLACK = 0.05
 # How far (rad, per joint) from a start in contact its contacts are tolerated.
 ESCAPE_RADIUS = 0.15
+# The search for a carry with room around the carried object (clearance.py) gets this
+# long (s) before the carry is searched for as tightly as the obstacles' margin allows:
+# where such a path exists, RRT-Connect finds one in a fraction of it.
+ROOMY_CARRY_TIMEOUT_S = 1.0
 
 
 @dataclass(frozen=True)
@@ -102,6 +108,8 @@ class _Segment:
     # in a surface or in itself is still a failure.
     escape_from: Vector | None = None
     escape_ignore: frozenset[str] = frozenset()
+    # A carry's first search also keeps room around what it carries (clearance.py).
+    clearance: CarryClearance | None = None
 
     def is_valid(self, q: Vector) -> bool:
         ignore = self.ignore
@@ -111,7 +119,9 @@ class _Segment:
             ignore = ignore | self.escape_ignore
         if not self.world.is_valid(q, ignore, self.held_may_touch):
             return False
-        return self.carried_axis is None or self._upright(q)
+        if self.carried_axis is not None and not self._upright(q):
+            return False
+        return self.clearance is None or self.clearance.is_clear(q)
 
     def _upright(self, q: Vector) -> bool:
         return self.tilt(q) <= self.max_tilt
@@ -297,21 +307,41 @@ class _ActionPlanner:
             max_velocity=self.robot.max_velocity,
             max_acceleration=self.robot.max_acceleration,
         )
-        over = self._overhead(seg, cost)
+        held = self.request.state.held
+        if held is not None:
+            roomy = replace(
+                seg,
+                clearance=CarryClearance(
+                    seg.world, self.scene.objects, held, (self.start, self.pre),
+                    clearance=room.CARRY_CLEARANCE,
+                ),
+            )
+            timeout = min(self.request.timeout_s, ROOMY_CARRY_TIMEOUT_S)
+            found = self._search(roomy, cost, 1, timeout)
+            if found.path is not None:
+                return found
+        return self._search(seg, cost, self.request.attempts, self.request.timeout_s)
+
+    def _search(
+        self, seg: _Segment, cost: SegmentCost, attempts: int, timeout_s: float
+    ) -> rrt.PlanOutcome:
+        """Over the top (when the straight move is blocked), else up to `attempts`
+        RRT-Connect searches of `timeout_s` each."""
+        over = self._overhead(seg, cost, timeout_s)
         if over is not None:
-            self.attempts = 1
+            self.attempts += 1
             self.approach_waypoints = len(over.path or ())
             return over
         outcome: rrt.PlanOutcome | None = None
-        for attempt in range(self.request.attempts):
-            self.attempts = attempt + 1
+        for attempt in range(attempts):
+            self.attempts += 1
             outcome = rrt.solve(
                 seg.is_valid,
                 self.robot.lower,
                 self.robot.upper,
                 self.start,
                 self.pre,
-                self.request.timeout_s,
+                timeout_s,
                 _attempt_seed(self.request.seed, attempt),
                 check_step=CHECK_STEP,
                 segment_cost=cost,
@@ -324,7 +354,9 @@ class _ActionPlanner:
         assert outcome is not None
         return outcome
 
-    def _overhead(self, seg: _Segment, cost: SegmentCost) -> rrt.PlanOutcome | None:
+    def _overhead(
+        self, seg: _Segment, cost: SegmentCost, timeout_s: float
+    ) -> rrt.PlanOutcome | None:
         """Up, across and down (overhead.py), tried before any search when the straight
         move is blocked; None when the direct move is free or this way is not."""
         check = self._counted(seg)
@@ -341,7 +373,7 @@ class _ActionPlanner:
                 self.robot.upper,
                 a,
                 b,
-                self.request.timeout_s / 2,
+                timeout_s / 2,
                 seed,
                 check_step=CHECK_STEP,
                 segment_cost=cost,

@@ -13,17 +13,19 @@ from proto.messages import Action, ActionGeometry, HeldObject, MotionRequest, Tr
 from proto.scene import Box, Cylinder, Goal, MovableObject, Pose, Scene
 from services.common.scenarios import load_scene
 from services.geometry import grasps
-from services.geometry.collision import CollisionWorld
+from services.geometry.collision import SAFETY_MARGIN, CollisionWorld
 from services.geometry.ik import LOCAL_OPTIONS, IkSolver
 from services.geometry.robot import load_robot
 from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.motion_planner import (
     blended_parameterize,
+    clearance,
     plan_motion,
     plan_motion_with_stats,
     solve,
     time_parameterize,
 )
+from services.motion_planner.clearance import CARRY_CLEARANCE, CarryClearance
 from services.motion_planner.overhead import over_the_top
 from services.motion_planner.rrt import plan_path
 from services.motion_planner.smoothing import (
@@ -465,3 +467,63 @@ def test_a_blocked_approach_is_planned_over_the_top_without_a_search() -> None:
     assert reply.approach is not None
     assert _samples_valid(reply.approach, world.is_valid)
     assert max(float(ik.tool_pose(q).translation[2]) for q in reply.approach.q) > 0.25
+
+
+# ------------------------------------------------ room around a carried object
+
+
+def _carry_clearance(state: WorldState, ends: list[np.ndarray]) -> CarryClearance:
+    assert state.held is not None
+    world = CollisionWorld(load_robot("panda"), state)
+    return CarryClearance(world, state.scene.objects, state.held, ends)
+
+
+def test_a_neighbour_closer_than_the_carry_clearance_is_refused_away_from_the_ends(
+    scene: Scene,
+) -> None:
+    holding = _holding_state(scene)
+    robot = load_robot("panda")
+    world = CollisionWorld(robot, holding)
+    q = np.array(PLACE_PRE)
+    carried = world.tool_pose(q) * pose_to_se3(GRASP)
+    centre = carried.translation
+    radius = scene.object("object_1").geometry.radius  # type: ignore[union-attr]
+
+    def with_neighbour(gap: float) -> WorldState:
+        # An upright cylinder beside the carried one, `gap` between their surfaces.
+        at = (float(centre[0]), float(centre[1] + 2 * radius + gap), float(centre[2]))
+        near = MovableObject(
+            id="near", geometry=Cylinder(radius=radius, height=0.2), pose=Pose(xyz=at)
+        )
+        return holding.model_copy(
+            update={"scene": scene.model_copy(update={"objects": [*scene.objects, near]})}
+        )
+
+    close = with_neighbour(SAFETY_MARGIN + CARRY_CLEARANCE / 2)
+    assert CollisionWorld(robot, close).is_valid(q)  # the safety margin alone lets it pass
+    assert not _carry_clearance(close, [np.array(PICK_POST)]).is_clear(q)
+    # Straight above an end of the carry, neighbours may stand that close.
+    assert _carry_clearance(close, [np.array(PICK_POST), q]).is_clear(q)
+    roomy = with_neighbour(SAFETY_MARGIN + CARRY_CLEARANCE + 0.005)
+    assert _carry_clearance(roomy, [np.array(PICK_POST)]).is_clear(q)
+
+
+def test_a_carry_keeps_its_clearance_where_it_can_and_does_without_where_it_cannot(
+    scene: Scene, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    holding = _holding_state(scene)
+    req = MotionRequest(state=holding, geometry=_place(scene), seed=0)
+    reply, stats = plan_motion_with_stats(req)
+    assert reply.status == "ok" and reply.approach is not None, reply.failure
+    room = _carry_clearance(holding, [np.array(PICK_POST), np.array(PLACE_PRE)])
+    assert _samples_valid(reply.approach, room.is_clear)
+    assert stats.attempts == 1
+
+    # No room anywhere away from the ends: the carry is searched for again, as tight
+    # as the safety margin allows.
+    monkeypatch.setattr(clearance, "CARRY_CLEARANCE", 1.0)
+    tight, tight_stats = plan_motion_with_stats(req)
+    assert tight.status == "ok" and tight.approach is not None, tight.failure
+    assert tight_stats.attempts >= 2
+    lifted = CollisionWorld(load_robot("panda"), holding)
+    assert _samples_valid(tight.approach, lifted.is_valid)
