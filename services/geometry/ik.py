@@ -1,10 +1,10 @@
 """Inverse kinematics of the tool frame: damped least squares on SE3 (CLIK).
 
 Each attempt iterates q <- clip(q + dq, limits) with dq the damped least-squares step
-that shrinks the SE3 error log(oMtool^-1 * target) expressed in the tool frame. The
-first attempt starts from the caller's seed (usually the current configuration, so
-solutions stay on the branch the robot is in); then, unless the solve is local (one
-attempt), from the seed turned about the first joint to face the target; then from
+that shrinks the SE3 error log(oMtool^-1 * target) expressed in the tool frame. Unless
+the solve is local (one attempt: the seed only), the attempts start from: the caller's
+seed (usually the current configuration) turned about the first joint to face the
+target; the seed as it is; the home configuration turned to face the target; then
 `attempts - 1` random configurations.
 
 Why the turned seed: a random restart lands on any branch of the arm. Measured on
@@ -12,6 +12,14 @@ clutter_table/30/problem_5 (Panda), a place bound that way asked the carry to sw
 first joint by 3 rad and the fifth by 5.2 rad with the cylinder kept upright. It comes
 in addition to the random restarts: in place of one, a UR5 (whose branches are
 discrete) found no collision-free grasp of a lying cylinder that it found before.
+
+Why it comes first, and home after the seed: from the seed as it is, a target a
+quarter turn around the base (non_monotonic/8_cylinders carries one from (0.9, -0.25)
+to (-0.25, 0.9)) pulls the descent through the arm's other branches; and when the seed
+has its wrist at a joint limit, both it and its turned copy get stuck there, and the
+next random restart found the Panda reaching over its own shoulder (the carry then
+took 4 s and swung the cylinder 16 degrees in the hand; set down so, it fell off the
+table). The home posture, turned, is the branch the arm works in.
 """
 
 from __future__ import annotations
@@ -29,7 +37,7 @@ from services.geometry.robot import FloatArray, RobotModel
 
 @dataclass(frozen=True)
 class IkOptions:
-    attempts: int = 4  # the seed, then random restarts (plus the turned seed; see above)
+    attempts: int = 4  # the turned seed, then random restarts (plus the seed and home; see above)
     max_iterations: int = 80
     position_tolerance: float = 1e-3  # m
     rotation_tolerance: float = 1e-2  # rad
@@ -140,13 +148,17 @@ class IkSolver:
         seed = np.clip(seed, robot.lower, robot.upper)
         rejected: FloatArray | None = None
         # The seed, the seed turned to face the target, then random restarts.
-        for attempt in range(options.attempts + 1):
-            if attempt == 0:
-                start = seed
-            elif attempt == 1:
-                if options.attempts == 1:
+        for attempt in range(options.attempts + 2):
+            if attempt < 2 and options.attempts == 1:
+                if attempt == 1:
                     break  # a local solve: the seed's neighbourhood only
+                start = seed
+            elif attempt == 0:
                 start = self._facing(seed, local_target)
+            elif attempt == 1:
+                start = seed
+            elif attempt == 2:
+                start = self._facing(robot.home, local_target)
             else:
                 start = robot.random_q(rng)
             self.attempts += 1

@@ -378,6 +378,27 @@ def test_ik_turns_a_seed_facing_away_to_face_the_target_before_any_random_restar
     assert np.linalg.norm(reached.translation - target.translation) < 1e-3
 
 
+def test_ik_a_quarter_turn_away_with_the_wrist_at_its_limit_stays_on_the_working_branch(
+    robot: RobotModel,
+) -> None:
+    # Measured on non_monotonic/8_cylinders (Panda): the arm just lifted a cylinder at
+    # (0.9, -0.25), the fifth joint at its limit, and must set it down at (-0.25, 0.9).
+    # From the seed as it was, the descent got stuck and random restarts found the arm
+    # reaching over its own shoulder (the second joint negative), on a branch that
+    # depended on the restart drawn.
+    seed = np.array([0.132, 1.726, -1.597, -0.723, -2.897, 2.432, 2.204])
+    rotation = np.array([[0.0, -0.994, 0.114], [0.0, 0.114, 0.994], [-1.0, 0.0, 0.0]])
+    u, _, vt = np.linalg.svd(rotation)
+    target = pin.SE3(u @ vt, np.array([-0.25, 0.901, 0.226]))
+    solver = IkSolver(robot)
+    found = [solver.solve(target, seed, np.random.default_rng(k)) for k in range(3)]
+    for q in found:
+        assert q is not None
+        assert np.linalg.norm(solver.tool_pose(q).translation - target.translation) < 1e-3
+        assert q[1] > 0.5  # the shoulder leans out towards the target, not back over itself
+        np.testing.assert_array_equal(q, found[0])  # no random restart was needed
+
+
 def test_a_vertical_leg_rises_straight_up_keeping_the_orientation(robot: RobotModel) -> None:
     scene = lone_scene()
     solver = IkSolver(robot)
