@@ -284,9 +284,23 @@ def bind_place(
             q, ignore=(obj_id,)
         )
 
+    # A set-down bound again mid-carry tries the yaw it was bound with first, at its
+    # spot: the tool then stays about where it is, and the arm on the branch it is on
+    # (another yaw can flip the wrist, and the last leg swing the arm right round).
+    kept = next(
+        (
+            (np.array(h.placement.xyz[:2], dtype=np.float64), float(h.placement.rpy[2]))
+            for h in ctx.hints
+            if h.action == ctx.action and h.object_id == obj_id and h.placement is not None
+        ),
+        None,
+    )
     for spot in spots:
         failures = 0
-        for yaw in _ordered_yaws(ctx, spot, tool_in_object):
+        yaws = _ordered_yaws(ctx, spot, tool_in_object)
+        if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
+            yaws.insert(0, kept[1])
+        for yaw in yaws:
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
             released.set_object_pose(obj_id, placement)
@@ -299,7 +313,10 @@ def bind_place(
                 post_q = ctx.ik.solve(grasps.backed_off(tool), at, ctx.rng, opts.local_ik)
             if at is None or pre_q is None or post_q is None:
                 failures += 1
-                if failures >= opts.spot_ik_failures:
+                # A slot is the only spot there is: every yaw is tried (at the edge of
+                # the reach only a few have an IK solution, and with an object that
+                # turned in the hand, other ones than before).
+                if failures >= opts.spot_ik_failures and support.slot_pose is None:
                     break
                 continue
             configs = PlaceConfigs(pre_q=pre_q, q=at, post_q=post_q, placement=placement)

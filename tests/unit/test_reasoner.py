@@ -448,6 +448,9 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
     assert new.placement is not None
     assert new.placement.xyz[:2] == pytest.approx(place.placement.xyz[:2], abs=1e-9)
     assert new.grasp == held.grasp
+    # at the yaw it was bound with: the hand tilts to right the object, the arm stays
+    assert new.placement.rpy[2] == pytest.approx(place.placement.rpy[2], abs=1e-9)
+    assert float(np.max(np.abs(np.subtract(new.q, place.q)))) < 0.5
 
 
 def test_an_object_is_set_down_near_where_it_was_picked_but_out_of_its_old_spot(
