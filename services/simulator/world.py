@@ -322,7 +322,7 @@ class SimWorld:
         for finger in self._fingers:
             self._p.changeDynamics(self._robot, finger, frictionAnchor=int(on))
 
-    def _open_gripper(self) -> int:
+    def _open_gripper(self, released: str | None = None) -> int:
         ph = self.physics
         self._gripper_closed = False
         # An anchored contact holds on to its first point while the pads part, so an
@@ -342,7 +342,33 @@ class SimWorld:
             pos, _ = self._finger_state()
             if ramp == target and all(abs(x - target) < 1e-4 for x in pos):
                 return k
-        return limit
+        return limit + (self._unlock_fingers(released, target) if released else 0)
+
+    def _unlock_fingers(self, released: str, target: float) -> int:
+        """Steps spent freeing fingers that stayed shut on the object just released.
+
+        Now and then the rigid pads' contacts with a cylinder lock up in the solver:
+        measured on clutter_table/30/problem_1 (Panda, h=4), after a place both pads
+        stayed on the cylinder at 10 N while their motors pushed outwards, still at
+        70 N, and the retreat dragged it 8 cm and toppled four neighbours. A real hand
+        opens; so here the locked pads stop colliding with that object until they are
+        open, and then collide again. Only with that object: a finger held back by
+        a neighbour is a real contact."""
+        body = self._body(released)
+        touching = self._p.getContactPoints
+        locked = [f for f in self._fingers if touching(self._robot, body, linkIndexA=f)]
+        if not locked:
+            return 0
+        for finger in locked:
+            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 0)
+        self._command_fingers_to(target)
+        steps, limit = 0, self._steps_for(self.physics.gripper_max_s)
+        while steps < limit and not all(abs(x - target) < 1e-4 for x in self._finger_state()[0]):
+            self._step()
+            steps += 1
+        for finger in locked:
+            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 1)
+        return steps
 
     # ------------------------------------------------------------------ actions
 
@@ -370,7 +396,7 @@ class SimWorld:
         if request.gripper == "close":
             steps += self._close_gripper(self._objects[request.object_id] if fails else None)
         else:
-            steps += self._open_gripper()
+            steps += self._open_gripper(released=request.object_id)
         steps += self._follow(retreat)
         for _ in range(self._steps_for(self.physics.hold_s)):
             self._step()
