@@ -254,6 +254,42 @@ def test_finger_grasp_lifts_the_cylinder_and_open_releases_it(sim: Simulator) ->
     assert sim.world("g").fingers() == pytest.approx([PANDA.finger_open] * 2, abs=1e-3)
 
 
+def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simulator) -> None:
+    """The lock-up itself (rigid pads stuck on a cylinder while their motors push
+    outwards) comes and goes with the solver; what is tested is the way out: pads that
+    touch the released object open fully, it stays where it stands, and the two
+    collide again afterwards."""
+    scene = lone_cylinder_scene()
+    sim.create(CreateWorld(run_id="u", scene=scene))
+    start = sim.observe(RunRef(run_id="u")).objects["cyl"]
+    ik = PybulletIK()
+    rot = side_grasp_rotation(math.pi / 2)
+    quat, approach_dir = quat_of(rot), rot[:, 2]
+    grasp_xyz = np.array(start.xyz)
+    q_pre = ik.solve(grasp_xyz - 0.08 * approach_dir, quat, HOME)
+    q_grasp = ik.solve(grasp_xyz, quat, q_pre)
+    reply = sim.execute(
+        request(
+            "u", "close", approach=smooth([HOME, q_pre]), engage=smooth([q_pre, q_grasp], 0.2)
+        )
+    )
+    assert reply.holding == "cyl"
+    world = sim.world("u")
+    body = world._body("cyl")
+    assert all(world.touching("cyl"))
+    assert world._unlock_fingers("cyl", PANDA.finger_open) > 0
+    assert world.fingers() == pytest.approx([PANDA.finger_open] * 2, abs=1e-3)
+    assert not any(world.touching("cyl"))
+    after = sim.observe(RunRef(run_id="u")).objects["cyl"]
+    assert np.linalg.norm(np.subtract(after.xyz, start.xyz)) < 3e-3
+    assert world._unlock_fingers("cyl", PANDA.finger_open) == 0  # nothing to free
+    # Collisions are back on: closed again, the pads stop on the cylinder, not in it.
+    world._close_gripper()
+    assert all(world.touching("cyl"))
+    assert min(world.fingers()) > 0.01
+    assert body == world._body("cyl")
+
+
 def check_grasp_is_object_in_tool_frame(world: SimWorld, obs: Observation) -> None:
     assert obs.grasp is not None and obs.holding is not None
     tool_pos, tool_quat = world.tool_transform()
