@@ -25,7 +25,7 @@ table). The home posture, turned, is the branch the arm works in.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -147,20 +147,7 @@ class IkSolver:
             raise ValueError(f"q_seed: expected {robot.nq} arm joint values, got {seed.shape}")
         seed = np.clip(seed, robot.lower, robot.upper)
         rejected: FloatArray | None = None
-        # The seed, the seed turned to face the target, then random restarts.
-        for attempt in range(options.attempts + 2):
-            if attempt < 2 and options.attempts == 1:
-                if attempt == 1:
-                    break  # a local solve: the seed's neighbourhood only
-                start = seed
-            elif attempt == 0:
-                start = self._facing(seed, local_target)
-            elif attempt == 1:
-                start = seed
-            elif attempt == 2:
-                start = self._facing(robot.home, local_target)
-            else:
-                start = robot.random_q(rng)
+        for start in self._starts(seed, local_target, rng, options):
             self.attempts += 1
             q = self._descend(local_target, start, options)
             if q is None:
@@ -170,6 +157,20 @@ class IkSolver:
             if rejected is None:
                 rejected = q
         return None, rejected
+
+    def _starts(
+        self, seed: FloatArray, target: pin.SE3, rng: np.random.Generator, options: IkOptions
+    ) -> Iterator[FloatArray]:
+        """Where the attempts start, in order (module docstring); made as they are asked
+        for, so a first attempt that succeeds costs no more."""
+        if options.attempts == 1:
+            yield seed  # a local solve: the seed's neighbourhood only
+            return
+        yield self._facing(seed, target)
+        yield seed
+        yield self._facing(self._robot.home, target)
+        for _ in range(options.attempts - 1):
+            yield self._robot.random_q(rng)
 
     def _azimuth(self, q: FloatArray) -> float:
         """The tool's direction (rad) seen from the first joint, in the base frame."""
