@@ -42,7 +42,6 @@ from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner import clearance as room
 from services.motion_planner import rrt
-from services.motion_planner.clearance import CarryClearance
 from services.motion_planner.overhead import over_the_top
 from services.motion_planner.smoothing import (
     DEFAULT_CHECK_STEP,
@@ -109,7 +108,7 @@ class _Segment:
     escape_from: Vector | None = None
     escape_ignore: frozenset[str] = frozenset()
     # A carry's first search also keeps room around what it carries (clearance.py).
-    clearance: CarryClearance | None = None
+    clearance: room.CarryClearance | None = None
 
     def is_valid(self, q: Vector) -> bool:
         ignore = self.ignore
@@ -311,9 +310,9 @@ class _ActionPlanner:
         if held is not None:
             roomy = replace(
                 seg,
-                clearance=CarryClearance(
+                clearance=room.CarryClearance(
                     seg.world, self.scene.objects, held, (self.start, self.pre),
-                    clearance=room.CARRY_CLEARANCE,
+                    clearance=room.CARRY_CLEARANCE,  # read here: tests turn it up
                 ),
             )
             timeout = min(self.request.timeout_s, ROOMY_CARRY_TIMEOUT_S)
