@@ -101,6 +101,9 @@ class RunSettings:
     check_grasp_before_release: bool = True
     grasps_from_above: GraspsFromAbove = "last_resort"  # RunRequest.grasps_from_above
     grasp_drift_tolerance: float = 0.035
+    # A cylinder that turned more than this (rad) in the hand, and for which no set-down
+    # can be bound as it is now, is not let go of (see Run._carry).
+    release_drift_limit: float = 0.087
 
 
 class RunFailed(Exception):
@@ -361,7 +364,7 @@ class Run:
         approach = m.approach
         if g.action.name in PLACE_ACTIONS and self.settings.check_grasp_before_release:
             carried = self._carry(g, m)
-            if carried is None:  # the object left the hand on the way
+            if carried is None:  # the object left the hand on the way, or was kept in it
                 return self._observe(), g
             g, m, approach, duration = carried
             assert m.engage and m.retreat
@@ -401,7 +404,8 @@ class Run:
         it is now, so the hand tilts to stand the object upright.
 
         Returns the geometry and motion to finish with, the approach still to run
-        (empty unless re-bound) and the carry's duration; None if the object was lost."""
+        (empty unless re-bound) and the carry's duration; None if the object was lost,
+        or turned too far to be let go of (`release_drift_limit`)."""
         assert m.approach
         carry = ExecuteRequest(
             run_id=self.run_id,
@@ -425,6 +429,21 @@ class Run:
                 g2, m2 = rebound
                 assert m2.approach
                 return g2, m2, m2.approach, reply.duration_s
+            if drift > self.settings.release_drift_limit:
+                # Set down that tilted, it falls: measured on non_monotonic/8_cylinders
+                # (Panda), cylinders that turned 7.3 and 9.3 degrees on the way to a
+                # slot 0.93 m out, where the arm could not tilt the hand to right them,
+                # fell, one off the table. Kept in the hand, the object is planned for
+                # again from here (the mismatch re-plans), e.g. set down elsewhere and
+                # picked again with a fresh grasp.
+                self.emit(
+                    "replan",
+                    f"{g.object_id} is not let go of: it would stand "
+                    f"{math.degrees(drift):.1f} degrees tilted",
+                    reason="grasp_drift",
+                    added=[],
+                )
+                return None
         return g, m, EMPTY_TRAJECTORY, reply.duration_s
 
     def _rebind_place(
@@ -448,7 +467,8 @@ class Run:
             + (
                 f"{g.action} bound again for the grasp as it is"
                 if good
-                else "no new binding, set down as planned"
+                else "no new binding"
+                + ("; set down as planned" if drift <= self.settings.release_drift_limit else "")
             ),
             reason="grasp_drift",
             added=[],

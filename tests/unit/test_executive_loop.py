@@ -412,6 +412,52 @@ def test_a_grasp_turned_on_the_way_is_set_down_by_a_new_binding() -> None:
     ]
 
 
+class TurnsTooFarOnce(TurnsInTheHand):
+    """The first carry turns its object 10 degrees in the grip, and the set-down cannot
+    be bound again for it there (the arm cannot tilt the hand that far); planned again,
+    from where the hand is, it can."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.carries = 0
+        self.refused = False
+
+    def execute(self, req: ExecuteRequest) -> ExecuteReply:
+        if not req.final:
+            self.carries += 1
+        return super().execute(req)
+
+    def observe(self, req: RunRef) -> Observation:
+        obs = ScriptedWorld.observe(self, req)
+        if self.carrying and self.carries == 1:
+            return obs.model_copy(update={"grasp": Pose(rpy=(math.radians(10), 0.0, 0.0))})
+        return obs
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        held = req.state.held
+        if held is not None and abs(held.grasp.rpy[0]) > 0.05 and not self.refused:
+            self.refused = True
+            a = req.actions[0]
+            fail = Failure(action_index=0, action=a, reason="no_placement", target="table")
+            return CheckReply(geometry=[], failure=fail)
+        return super().check(req)
+
+
+def test_a_grasp_turned_too_far_to_stand_is_not_let_go_of() -> None:
+    world = TurnsTooFarOnce()
+    result, events = _run(world, horizon=4)
+    assert result.status == "succeeded", result.message
+    kept = [m for k, m in events if k == "replan" and "not let go of" in m]
+    assert kept == ["object_1 is not let go of: it would stand 10.0 degrees tilted"]
+    turned = [m for k, m in events if k == "replan" and "turned 10.0 degrees" in m]
+    assert turned and "set down as planned" not in turned[0]
+    # Still in the hand: the mismatch re-plans from there; it was set down once, later.
+    mismatch = [m for k, m in events if k == "mismatch"]
+    assert mismatch and "holding object_1" in mismatch[0]
+    assert world.executed.count("place(object_1, table)") == 1
+    assert world.carries >= 2
+
+
 def test_a_steady_grasp_is_set_down_as_planned() -> None:
     world = TurnsInTheHand()
     result, events = _run(world, horizon=4, grasp_drift_tolerance=0.2)
