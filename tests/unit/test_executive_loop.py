@@ -66,7 +66,7 @@ class ScriptedWorld:
 
     def check(self, req: CheckRequest) -> CheckReply:
         poses = {o.id: o.pose for o in req.state.scene.objects}
-        out = []
+        out: list[ActionGeometry] = []
         for i, a in enumerate(req.actions):
             obj = a.args[0]
             if a.name == "pick" and obj == "object_0" and poses["object_1"].xyz[0] > 0.5:
