@@ -22,6 +22,7 @@ from functools import partial
 from typing import Literal
 
 import numpy as np
+import pinocchio as pin
 
 from proto.messages import (
     PICK_ACTIONS,
@@ -36,7 +37,7 @@ from proto.messages import (
 )
 from proto.scene import Box, MovableObject, Pose, Scene
 from services.geometry.collision import SELF, CollisionWorld
-from services.geometry.ik import IkSolver
+from services.geometry.ik import LOCAL_OPTIONS, IkSolver
 from services.geometry.lift import clear_tool_z, highest_top
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
@@ -55,6 +56,7 @@ from services.motion_planner.smoothing import (
 )
 from services.motion_planner.timing import (
     blended_parameterize,
+    curve_parameterize,
     segment_duration,
     time_parameterize,
 )
@@ -91,6 +93,21 @@ ESCAPE_RADIUS = 0.15
 # long (s) before the carry is searched for as tightly as the obstacles' margin allows:
 # where such a path exists, RRT-Connect finds one in a fraction of it.
 ROOMY_CARRY_TIMEOUT_S = 1.0
+# Engage and retreat move the tool along a straight line: IK waypoints this far apart
+# (m, and rad of the tool's turn), each solved from the one before. A straight line in
+# joint space strays from it: measured on non_monotonic/8_cylinders (Panda), by up to
+# 28 mm on an engage and 47 mm on a retreat at the edge of the reach, where the open
+# fingers have 25 mm on either side of a cylinder: the engage pushed its target off
+# centre, and a retreat knocked the cylinder just set down off the table.
+LINE_STEP = 0.01
+# Followed only where the straight joint move strays further than this (m) from the
+# tool's line: a line takes ~0.3 s longer (it is crossed at the pace of its slowest
+# stretch), and most straight moves stray by 1-2 mm.
+LINE_TOLERANCE = 0.005
+LINE_TURN_STEP = 0.05
+# Two waypoints of such a line further apart than this (rad, any joint) mean the IK
+# jumped branch; the line is then not used.
+LINE_MAX_JUMP = 0.3
 
 
 @dataclass(frozen=True)
@@ -180,6 +197,7 @@ class _ActionPlanner:
         self.attempts = 0
         self.approach_waypoints = 0
         self.rrt_s = 0.0
+        self._ik_solver: IkSolver | None = None
 
     # ------------------------------------------------------------------ plan
 
@@ -197,13 +215,19 @@ class _ActionPlanner:
 
         if not self._valid(approach, self.pre):
             return self._blocked(approach, self.pre, target, "the approach pose pre_q"), "goal"
+        straight: dict[str, Trajectory] = {}
         for name, seg, a, b in (
             ("engage", engage, self.pre, self.q),
             ("retreat", retreat, self.q, self.post),
         ):
+            line = self._tool_line(a, b) if self._strays(a, b) > LINE_TOLERANCE else None
+            if line is not None and path_is_valid(self._counted(seg), line, CHECK_STEP):
+                straight[name] = self._timed_line(seg, line)
+                continue
             bad = first_invalid_on_segment(self._counted(seg), a, b, CHECK_STEP)
             if bad is not None:
                 return self._blocked(seg, bad, target, f"the {name} segment"), name
+            straight[name] = self._timed_line(seg, [a, b])
         if not self._valid(approach, self.start):
             hits = approach.collisions(self.start)
             touching = frozenset(hits) - {SELF}
@@ -235,15 +259,71 @@ class _ActionPlanner:
                 target=target,
             ), outcome.status
 
-        scale = self.request.velocity_scale
-        vmax, amax = self.robot.max_velocity, self.robot.max_acceleration
         reply = MotionReply(
             status="ok",
             approach=self._timed_approach(approach, outcome.path),
-            engage=time_parameterize([self.pre, self.q], vmax, amax, scale),
-            retreat=time_parameterize([self.q, self.post], vmax, amax, scale),
+            engage=straight["engage"],
+            retreat=straight["retreat"],
         )
         return reply, outcome.status
+
+    def _strays(self, a: Vector, b: Vector, samples: int = 10) -> float:
+        """How far (m) the tool leaves the straight line between its ends when the
+        joints move straight from a to b."""
+        ik = self._ik()
+        start, end = ik.tool_pose(a).translation, ik.tool_pose(b).translation
+        span = end - start
+        length2 = float(span @ span)
+        worst = 0.0
+        for k in range(1, samples):
+            p = ik.tool_pose(a + (b - a) * (k / samples)).translation - start
+            u = min(1.0, max(0.0, float(p @ span) / length2)) if length2 > 0 else 0.0
+            worst = max(worst, float(np.linalg.norm(p - u * span)))
+        return worst
+
+    def _tool_line(self, a: Vector, b: Vector) -> list[Vector] | None:
+        """Joint waypoints from a to b along which the tool moves in a straight line
+        (and turns evenly); None where IK loses the line or jumps."""
+        ik = self._ik()
+        start, end = ik.tool_pose(a), ik.tool_pose(b)
+        distance = float(np.linalg.norm(end.translation - start.translation))
+        turn = float(np.linalg.norm(pin.log3(start.rotation.T @ end.rotation)))
+        n = max(1, math.ceil(max(distance / LINE_STEP, turn / LINE_TURN_STEP)))
+        rng = np.random.default_rng(0)  # LOCAL_OPTIONS makes no random restarts
+        out = [a]
+        for k in range(1, n):
+            # Seeded from the straight joint move, each waypoint is that move pulled
+            # onto the line: the redundant arm does not drift along its self-motion
+            # away from b on the way.
+            seed = a + (b - a) * (k / n)
+            q = ik.solve(pin.SE3.Interpolate(start, end, k / n), seed, rng, LOCAL_OPTIONS)
+            if q is None or float(np.max(np.abs(q - out[-1]))) > LINE_MAX_JUMP:
+                return None
+            out.append(np.asarray(q, dtype=np.float64))
+        if float(np.max(np.abs(b - out[-1]))) > LINE_MAX_JUMP:
+            return None
+        out.append(b)
+        return out
+
+    def _timed_line(self, seg: _Segment, line: list[Vector]) -> Trajectory:
+        """A straight move in one smooth sweep when its samples are valid (they stray
+        from the line by about a millimetre); else stopping at each waypoint, exactly
+        on the checked line."""
+        scale = self.request.velocity_scale
+        vmax, amax = self.robot.max_velocity, self.robot.max_acceleration
+        exact = time_parameterize(line, vmax, amax, scale)
+        if len(line) < 3:
+            return exact
+        swept = curve_parameterize(line, vmax, amax, scale)
+        samples = [np.asarray(q, dtype=np.float64) for q in swept.q]
+        if path_is_valid(self._counted(seg), samples, CHECK_STEP):
+            return swept
+        return exact
+
+    def _ik(self) -> IkSolver:
+        if self._ik_solver is None:
+            self._ik_solver = IkSolver(self.robot, pose_to_se3(self.scene.robot.base))
+        return self._ik_solver
 
     def _timed_approach(self, seg: _Segment, path: list[Vector]) -> Trajectory:
         """An empty hand's approach with its corners blended when every sample of the

@@ -206,3 +206,64 @@ def blended_parameterize(
     samples = [at(start + t) for t in times]
     samples[0], samples[-1] = vias[0], vias[-1]
     return Trajectory(t=times, q=[q.tolist() for q in samples])
+
+
+
+def curve_parameterize(
+    path: Sequence[ArrayLike],
+    max_velocity: ArrayLike,
+    max_acceleration: ArrayLike,
+    velocity_scale: float = 1.0,
+    dt: float = DEFAULT_DT,
+) -> Trajectory:
+    """Samples (t, q) of a smooth curve through the waypoints of a densely sampled one
+    (the IK waypoints of the tool's straight line), at rest only at its two ends.
+
+    The curve is the cubic Hermite spline through the waypoints, tangents by central
+    differences (C1, so no corner to stop at), crossed with one trapezoidal profile in
+    its parameter. Half of each joint's acceleration limit goes to speeding up along
+    the curve and half to its bending, so every joint stays within both limits. The
+    curve leaves the polyline between waypoints by a little: the caller checks the
+    samples (`time_parameterize` is exact).
+    """
+    pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
+    vias = [pts[0]]
+    for q in pts[1:]:
+        if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
+            vias.append(q)
+    if len(vias) < 3:
+        return time_parameterize(vias, vmax, amax, 1.0, dt)
+    p = np.array(vias)
+    n = len(p) - 1
+    tangents = np.empty_like(p)
+    tangents[1:-1] = 0.5 * (p[2:] - p[:-2])
+    tangents[0], tangents[-1] = p[1] - p[0], p[-1] - p[-2]
+
+    def at(sigma: float, order: int = 0) -> Vector:
+        k = min(int(sigma), n - 1)
+        u = sigma - k
+        if order == 0:
+            h = (2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2)
+        elif order == 1:
+            h = (6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1, -6 * u**2 + 6 * u, 3 * u**2 - 2 * u)
+        else:
+            h = (12 * u - 6, 6 * u - 4, -12 * u + 6, 6 * u - 2)
+        return np.asarray(
+            h[0] * p[k] + h[1] * tangents[k] + h[2] * p[k + 1] + h[3] * tangents[k + 1]
+        )
+
+    grid = np.linspace(0.0, float(n), 16 * n + 1)
+    d1 = np.max([np.abs(at(s, 1)) for s in grid], axis=0)
+    d2 = np.max([np.abs(at(s, 2)) for s in grid], axis=0)
+    moving = d1 > 1e-12
+    v = float(np.min(vmax[moving] / d1[moving]))
+    bending = d2 > 1e-12
+    if np.any(bending):
+        v = min(v, float(np.min(np.sqrt(0.5 * amax[bending] / d2[bending]))))
+    a = float(np.min(0.5 * amax[moving] / d1[moving]))
+    profile = _Profile(v / n, a / n)  # over s = sigma / n in [0, 1]
+    steps = max(1, math.ceil(profile.duration / dt - 1e-9))
+    times = [profile.duration * k / steps for k in range(steps + 1)]
+    samples = [at(min(profile.s(t) * n, float(n))) for t in times]
+    samples[0], samples[-1] = vias[0], vias[-1]
+    return Trajectory(t=times, q=[q.tolist() for q in samples])

@@ -36,7 +36,7 @@ from services.motion_planner.smoothing import (
     segment_is_valid,
     shortcut,
 )
-from services.motion_planner.timing import segment_duration
+from services.motion_planner.timing import curve_parameterize, segment_duration
 
 FINE = 0.002  # rad: a much finer re-check than the planner's own 0.02
 
@@ -527,3 +527,66 @@ def test_a_carry_keeps_its_clearance_where_it_can_and_does_without_where_it_cann
     assert tight_stats.attempts >= 2
     lifted = CollisionWorld(load_robot("panda"), holding)
     assert _samples_valid(tight.approach, lifted.is_valid)
+
+
+# ------------------------------------------------- straight moves of the tool
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.4])
+def test_a_smooth_curve_is_timed_within_the_limits_without_stopping(scale: float) -> None:
+    # A dense sampling of a smooth joint curve, as IK along a tool line gives.
+    s = np.linspace(0.0, 1.0, 12)
+    path = [np.array([0.3 * x, 0.2 * x**2, -0.1 * x, 0.05 * np.sin(3 * x), 0, 0, x / 4]) for x in s]
+    tr = curve_parameterize(path, VMAX, AMAX, velocity_scale=scale, dt=0.01)
+    v, _ = _check_limits_and_ends(tr, path, scale, acc_slack=0.05)
+    speeds = np.max(np.abs(v) / (VMAX * scale), axis=1)
+    assert np.min(speeds[len(speeds) // 4 : -len(speeds) // 4]) > 0.05  # no stop midway
+    exact = time_parameterize(path, VMAX, AMAX, velocity_scale=scale)
+    assert tr.duration < 0.8 * exact.duration
+
+
+def test_an_engage_that_strays_in_joint_space_follows_the_tool_line() -> None:
+    """Measured on non_monotonic/8_cylinders (Panda): the straight joint move of this
+    engage takes the tool 28 mm off the line to the grasp, with 25 mm between either
+    open finger and the cylinder."""
+    full = load_scene("non_monotonic/8_cylinders")
+    # object_1 (at surface_5, beside it) had been moved away by then
+    objects = [
+        o.model_copy(update={"pose": Pose(xyz=(0.5, 0.5, o.pose.xyz[2]))}) if o.id == "object_1"
+        else o
+        for o in full.objects
+    ]
+    scene = full.model_copy(update={"objects": objects})
+    robot = load_robot("panda")
+    pre = np.array([2.69085, -1.0257, -2.73056, -1.33323, -2.63904, 2.17186, 0.10263])
+    q = np.array([2.75039, -1.50078, -2.58234, -0.47767, -2.6691, 2.52051, -0.18945])
+    post = np.array([2.69718, -1.32985, -2.59737, -0.68718, -2.61939, 2.47684, -0.19661])
+    obj = scene.object("object_0")
+    pick = ActionGeometry(
+        action=Action(name="unstack", args=["object_0", "surface_4"]), object_id="object_0",
+        pre_q=list(pre), q=list(q), post_q=list(post),
+        grasp=Pose(xyz=(0.08, 0.0, 0.0), rpy=(-math.pi / 2, -0.90796, math.pi / 2)),
+        object_pose=obj.pose,
+    )
+    ik = IkSolver(robot)
+
+    def strays(qs: list[np.ndarray]) -> float:
+        a, b = ik.tool_pose(qs[0]).translation, ik.tool_pose(qs[-1]).translation
+        worst = 0.0
+        for c in qs:
+            p = ik.tool_pose(c).translation
+            u = float(np.clip((p - a) @ (b - a) / ((b - a) @ (b - a)), 0.0, 1.0))
+            worst = max(worst, float(np.linalg.norm(p - (a + u * (b - a)))))
+        return worst
+
+    assert strays([pre + (q - pre) * k / 20 for k in range(21)]) > 0.02
+    state = WorldState(scene=scene, q=list(pre))
+    reply = plan_motion(MotionRequest(state=state, geometry=pick, seed=0))
+    assert reply.status == "ok" and reply.engage is not None, reply.failure
+    engage = [np.array(c) for c in reply.engage.q]
+    np.testing.assert_allclose(engage[0], pre)
+    np.testing.assert_allclose(engage[-1], q)
+    assert strays(engage) < 0.003
+    v, a = _finite_differences(reply.engage)
+    assert np.all(np.abs(v) <= robot.max_velocity * (1 + 1e-9))
+    assert np.all(np.abs(a) <= robot.max_acceleration * (1 + 0.05))
