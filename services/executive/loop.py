@@ -104,6 +104,9 @@ class RunSettings:
     # A cylinder that turned more than this (rad) in the hand, and for which no set-down
     # can be bound as it is now, is not let go of (see Run._carry).
     release_drift_limit: float = 0.087
+    # A set-down bound again mid-carry is taken only if its approach moves no joint
+    # further than this (rad) from where the arm is (see Run._rebind_place).
+    rebind_max_joint_move: float = 0.6
 
 
 class RunFailed(Exception):
@@ -459,7 +462,15 @@ class Run:
         with self._timed("reasoning_s"):
             checked = self.w.check(req)
         ok = checked.failure is None and bool(checked.geometry)
-        motion = self._motion(seen, checked.geometry[0]) if ok else None
+        # The hand is above the spot already: a binding whose arm posture is far from
+        # where the arm is means a last leg that swings the arm right round with the
+        # object in the hand (measured on non_monotonic/8_cylinders, Panda: up to 1 m
+        # high and round the base, the cylinder turning from 6.5 to 21 degrees, set
+        # down so and fallen off the table). Such a binding is not taken.
+        near = ok and float(
+            max(abs(a - b) for a, b in zip(checked.geometry[0].pre_q, seen.q, strict=True))
+        ) <= self.settings.rebind_max_joint_move
+        motion = self._motion(seen, checked.geometry[0]) if near else None
         good = motion is not None and motion.status == "ok"
         self.emit(
             "replan",
@@ -467,7 +478,7 @@ class Run:
             + (
                 f"{g.action} bound again for the grasp as it is"
                 if good
-                else "no new binding"
+                else ("no new binding" if not ok else "no new binding near the arm")
                 + ("; set down as planned" if drift <= self.settings.release_drift_limit else "")
             ),
             reason="grasp_drift",

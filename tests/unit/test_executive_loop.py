@@ -458,6 +458,34 @@ def test_a_grasp_turned_too_far_to_stand_is_not_let_go_of() -> None:
     assert world.carries >= 2
 
 
+class RebindsFarAway(TurnsInTheHand):
+    """Whatever is carried turns 10 degrees; its set-down, bound again for the grasp as
+    it is then, has the arm in another posture (the last leg would swing it round)."""
+
+    def observe(self, req: RunRef) -> Observation:
+        obs = ScriptedWorld.observe(self, req)
+        if self.carrying:
+            return obs.model_copy(update={"grasp": Pose(rpy=(math.radians(10), 0.0, 0.0))})
+        return obs
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        reply = super().check(req)
+        held = req.state.held
+        if held is not None and abs(held.grasp.rpy[0]) > 0.05 and reply.geometry:
+            far = [q + 1.0 for q in reply.geometry[0].pre_q]
+            reply.geometry[0] = reply.geometry[0].model_copy(update={"pre_q": far})
+        return reply
+
+
+def test_a_set_down_bound_again_far_from_the_arm_is_not_taken() -> None:
+    result, events = _run(RebindsFarAway(), horizon=4, max_iterations=12)
+    turned = [m for k, m in events if k == "replan" and "turned 10.0 degrees" in m]
+    assert turned and all("no new binding near the arm" in m for m in turned)
+    assert not [m for k, m in events if k == "replan" and "bound again" in m]
+    assert [m for k, m in events if k == "replan" and "not let go of" in m]
+    assert "place(object_1, table)" not in result.actions
+
+
 def test_a_steady_grasp_is_set_down_as_planned() -> None:
     world = TurnsInTheHand()
     result, events = _run(world, horizon=4, grasp_drift_tolerance=0.2)
