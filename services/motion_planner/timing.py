@@ -133,6 +133,15 @@ def _checked(
     return pts, vmax * velocity_scale, amax * velocity_scale**2
 
 
+def _distinct(pts: Sequence[Vector]) -> list[Vector]:
+    """The waypoints without repeats: a repeated waypoint carries no motion."""
+    vias = [pts[0]]
+    for q in pts[1:]:
+        if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
+            vias.append(q)
+    return vias
+
+
 def _positive_vector(name: str, value: ArrayLike, n: int) -> Vector:
     a = np.asarray(value, dtype=np.float64)
     if a.shape != (n,):
@@ -160,11 +169,7 @@ def blended_parameterize(
     """
     pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
     n = pts[0].size
-    # Repeated waypoints carry no motion.
-    vias = [pts[0]]
-    for q in pts[1:]:
-        if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
-            vias.append(q)
+    vias = _distinct(pts)
     if len(vias) < 3:
         return time_parameterize(vias, vmax, amax, 1.0, dt)
 
@@ -208,7 +213,6 @@ def blended_parameterize(
     return Trajectory(t=times, q=[q.tolist() for q in samples])
 
 
-
 def curve_parameterize(
     path: Sequence[ArrayLike],
     max_velocity: ArrayLike,
@@ -227,10 +231,7 @@ def curve_parameterize(
     samples (`time_parameterize` is exact).
     """
     pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
-    vias = [pts[0]]
-    for q in pts[1:]:
-        if float(np.max(np.abs(q - vias[-1]))) > 1e-12:
-            vias.append(q)
+    vias = _distinct(pts)
     if len(vias) < 3:
         return time_parameterize(vias, vmax, amax, 1.0, dt)
     p = np.array(vias)

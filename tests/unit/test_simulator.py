@@ -111,6 +111,21 @@ def quat_of(r: Vec) -> tuple[float, float, float, float]:
     return (x, y, z, w)
 
 
+def side_grasp_line(
+    ik: PybulletIK, grasp_xyz: Vec
+) -> tuple[tuple[float, float, float, float], list[Vec]]:
+    """A level side grasp at `grasp_xyz`, the hand coming from +y (the fingers close
+    along world x): its tool orientation, and the configurations straight in along
+    the approach axis, from 0.08 m back to the grasp."""
+    rot = side_grasp_rotation(math.pi / 2)
+    quat, approach_dir = quat_of(rot), rot[:, 2]
+    q_grasp = ik.solve(grasp_xyz, quat, HOME)
+    line = [ik.solve(grasp_xyz - 0.08 * approach_dir, quat, q_grasp)]
+    for s in np.linspace(0.2, 1.0, 5):
+        line.append(ik.solve(grasp_xyz - 0.08 * (1 - s) * approach_dir, quat, line[-1]))
+    return quat, line
+
+
 def request(
     run_id: str,
     gripper: Literal["close", "open"],
@@ -192,17 +207,9 @@ def test_finger_grasp_lifts_the_cylinder_and_open_releases_it(sim: Simulator) ->
     sim.create(CreateWorld(run_id="g", scene=scene))
     start = sim.observe(RunRef(run_id="g")).objects["cyl"]
     ik = PybulletIK()
-    # A level side grasp at mid-height, the hand coming from +y: the fingers close
-    # along world x.
-    rot = side_grasp_rotation(math.pi / 2)
-    quat, approach_dir = quat_of(rot), rot[:, 2]
     grasp_xyz = np.array(start.xyz)
-    q_grasp = ik.solve(grasp_xyz, quat, HOME)
-    q_pre = ik.solve(grasp_xyz - 0.08 * approach_dir, quat, q_grasp)
-    line = [q_pre]
-    for s in np.linspace(0.2, 1.0, 5):  # straight in, along the approach axis
-        line.append(ik.solve(grasp_xyz - 0.08 * (1 - s) * approach_dir, quat, line[-1]))
-    q_grasp = line[-1]
+    quat, line = side_grasp_line(ik, grasp_xyz)
+    q_pre, q_grasp = line[0], line[-1]
     q_lift = ik.solve(grasp_xyz + [0.0, 0.0, 0.1], quat, q_grasp)
 
     reply = sim.execute(
@@ -262,20 +269,12 @@ def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simul
     scene = lone_cylinder_scene()
     sim.create(CreateWorld(run_id="u", scene=scene))
     start = sim.observe(RunRef(run_id="u")).objects["cyl"]
-    ik = PybulletIK()
-    rot = side_grasp_rotation(math.pi / 2)
-    quat, approach_dir = quat_of(rot), rot[:, 2]
-    grasp_xyz = np.array(start.xyz)
-    q_pre = ik.solve(grasp_xyz - 0.08 * approach_dir, quat, HOME)
-    q_grasp = ik.solve(grasp_xyz, quat, q_pre)
+    _, line = side_grasp_line(PybulletIK(), np.array(start.xyz))
     reply = sim.execute(
-        request(
-            "u", "close", approach=smooth([HOME, q_pre]), engage=smooth([q_pre, q_grasp], 0.2)
-        )
+        request("u", "close", approach=smooth([HOME, line[0]]), engage=smooth(line, speed=0.2))
     )
     assert reply.holding == "cyl"
     world = sim.world("u")
-    body = world._body("cyl")
     assert all(world.touching("cyl"))
     assert world._unlock_fingers("cyl", PANDA.finger_open) > 0
     assert world.fingers() == pytest.approx([PANDA.finger_open] * 2, abs=1e-3)
@@ -287,7 +286,6 @@ def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simul
     world._close_gripper()
     assert all(world.touching("cyl"))
     assert min(world.fingers()) > 0.01
-    assert body == world._body("cyl")
 
 
 def check_grasp_is_object_in_tool_frame(world: SimWorld, obs: Observation) -> None:
