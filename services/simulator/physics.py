@@ -24,6 +24,18 @@ class PhysicsParams:
     dt: float = 1.0 / 240.0
     gravity: float = 9.81
     solver_iterations: int = 50
+    # Once the hand has closed, the solver gets more iterations: at 50, a cylinder
+    # held at 0.9 of its height crept round the closing axis in the grip on every
+    # carry at the rated limits, with nothing touching it (measured on a carry from
+    # non_monotonic/8_cylinders' surface_4, four legs: 6.5, 12, 14 and 34 degrees;
+    # 150 iterations: 1.7-8.4; 300, 400 or 600: under 1.1), the slips that toppled
+    # cylinders set down at the reach's edge. The loads are a few hundredths of a
+    # N m, far inside what two rubber pads at 10 N hold, so the creep is the solver's,
+    # not the grip's. Resting objects converge in few iterations: the step cost rises
+    # only in the carrying island (~3x for a carry alone). The closing itself stays at
+    # 50: closed at 400, the same four legs turned it 0.6-7.5 degrees (the pads seat
+    # differently).
+    holding_solver_iterations: int = 400
 
     # Plastic cylinders on a wooden table: combined mu 0.8 * 0.8 = 0.64, so a resting
     # object stays put when the arm brushes a neighbour but slides when pushed hard.

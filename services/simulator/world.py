@@ -292,6 +292,7 @@ class SimWorld:
         warmup = 3
         still = 0
         limit = self._steps_for(ph.gripper_max_s)
+        steps = limit
         for k in range(1, limit + 1):
             self._step()
             if stall_near is not None:
@@ -300,8 +301,10 @@ class SimWorld:
             moving = any(abs(v) > ph.gripper_still_speed for v in vel)
             still = 0 if moving else still + 1
             if k > warmup and still >= needed:
-                return k
-        return limit
+                steps = k
+                break
+        self._solve_for_holding(True)
+        return steps
 
     def _stall_fingers_near(self, body: int, stalled: set[int]) -> None:
         for finger in self._fingers:
@@ -318,6 +321,13 @@ class SimWorld:
                     force=self.physics.grip_force,
                 )
 
+    def _solve_for_holding(self, closed: bool) -> None:
+        """The solver's iterations for a closed hand, or back to the default
+        (PhysicsParams.holding_solver_iterations says why)."""
+        ph = self.physics
+        iterations = ph.holding_solver_iterations if closed else ph.solver_iterations
+        self._p.setPhysicsEngineParameter(numSolverIterations=iterations)
+
     def _anchor_fingers(self, on: bool) -> None:
         for finger in self._fingers:
             self._p.changeDynamics(self._robot, finger, frictionAnchor=int(on))
@@ -325,6 +335,7 @@ class SimWorld:
     def _open_gripper(self, released: str | None = None) -> int:
         ph = self.physics
         self._gripper_closed = False
+        self._solve_for_holding(False)
         # An anchored contact holds on to its first point while the pads part, so an
         # opening finger dragged the object with it (measured: a released cylinder left
         # touching one pad, 30 mm from the other, and toppled by the retreat).

@@ -8,6 +8,7 @@ from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
+import pinocchio as pin
 import pybullet
 import pytest
 from pybullet_utils.bullet_client import BulletClient
@@ -23,6 +24,9 @@ from proto.messages import (
 from proto.scene import Cylinder, Goal, MovableObject, Pose, Scene
 from services.common.robots import PANDA
 from services.common.scenarios import load_scene
+from services.geometry import grasps
+from services.geometry.ik import IkSolver
+from services.geometry.robot import load_robot
 from services.simulator import DEFAULT_PHYSICS, Simulator, SimWorld
 from services.simulator.urdf import pybullet_urdf
 
@@ -286,6 +290,74 @@ def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simul
     world._close_gripper()
     assert all(world.touching("cyl"))
     assert min(world.fingers()) > 0.01
+
+
+def test_a_cylinder_held_high_does_not_creep_in_the_grip_on_fast_carries(
+    sim: Simulator,
+) -> None:
+    """Held at 0.9 of its height (the only grasps there are at non_monotonic/8's outer
+    slots), a cylinder hangs 8 cm below the pads. Carried four times at up to 2 rad/s
+    with nothing touching it, at 50 solver iterations it crept round the closing axis
+    by 6.5, 12, 14 and 34 degrees; with the hand closed the solver runs longer."""
+    table = load_scene("non_monotonic/8_cylinders").surface("table")
+    shape = Cylinder(radius=0.015, height=0.2)
+    corner = MovableObject(
+        id="cyl", geometry=shape, pose=Pose(xyz=(0.9, -0.25, table.top_z() + 0.1))
+    )
+    scene = Scene(name="corner", surfaces=[table], objects=[corner], goal=Goal(holding="cyl"))
+    sim.create(CreateWorld(run_id="c", scene=scene))
+    at = np.array(sim.observe(RunRef(run_id="c")).objects["cyl"].xyz)
+    ik, rng = IkSolver(load_robot("panda")), np.random.default_rng(0)
+
+    def solve(target: pin.SE3, seed: Vec) -> Vec | None:
+        return ik.solve(target, seed, rng)
+
+    def tool_at(xyz: Vec, seed: Vec) -> Vec:
+        """A level side grasp pose at `xyz`, the hand from the base's side if it can."""
+        facing = math.atan2(xyz[1], xyz[0]) + math.pi
+        for k in range(40):
+            yaw = facing + (k + 1) // 2 * (-1) ** k * math.pi / 20
+            q = solve(pin.SE3(side_grasp_rotation(yaw), xyz), seed)
+            if q is not None:
+                return q
+        raise AssertionError(f"no IK at {xyz}")
+
+    object_frame = pin.SE3(np.eye(3), at)
+    for k in range(120):
+        tool = object_frame * grasps.tool_in_object(shape, 2 * math.pi * k / 120, 0.9)
+        q_grasp = solve(tool, HOME)
+        if q_grasp is not None:
+            break
+    assert q_grasp is not None
+    line = [solve(grasps.backed_off(tool, 0.08 * (1 - s)), q_grasp) for s in np.linspace(0, 1, 6)]
+    q_lift = solve(grasps.lifted(tool, 0.1), q_grasp)
+    assert q_lift is not None and all(q is not None for q in line)
+    approach = [q for q in line if q is not None]
+    reply = sim.execute(
+        request(
+            "c",
+            "close",
+            approach=smooth([HOME, approach[0]]),
+            engage=smooth(approach, speed=0.2),
+            retreat=smooth([q_grasp, q_lift], speed=0.3),
+        )
+    )
+    assert reply.holding == "cyl"
+
+    def axis_in_hand() -> Vec:
+        grasp = sim.observe(RunRef(run_id="c")).grasp
+        assert grasp is not None
+        quat = pybullet.getQuaternionFromEuler(grasp.rpy)
+        return np.array(pybullet.getMatrixFromQuaternion(quat)).reshape(3, 3)[:, 2]
+
+    held = axis_in_hand()
+    z = at[2] + 0.08
+    q_mid = tool_at(np.array([0.45, 0.45, z + 0.15]), q_lift)
+    q_near = tool_at(np.array([0.6, -0.1, z + 0.1]), q_lift)
+    for leg in ([q_lift, q_mid], [q_mid, q_near], [q_near, q_mid], [q_mid, q_lift]):
+        sim.execute(request("c", "close", approach=smooth(leg, speed=2.0)))
+        turned = math.degrees(math.acos(min(1.0, float(held @ axis_in_hand()))))
+        assert turned < 2.5, f"turned {turned:.1f} degrees in the grip"
 
 
 def check_grasp_is_object_in_tool_frame(world: SimWorld, obs: Observation) -> None:
