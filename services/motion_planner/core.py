@@ -100,6 +100,12 @@ ROOMY_CARRY_TIMEOUT_S = 1.0
 # fingers have 25 mm on either side of a cylinder: the engage pushed its target off
 # centre, and a retreat knocked the cylinder just set down off the table.
 LINE_STEP = 0.01
+# Where a line at that step loses IK or jumps, it is tried again at finer steps: near
+# the stretched arm a small move of the tool is a large one of the joints (measured on
+# non_monotonic/8_cylinders' surface_4, Panda: an 8 cm engage moving joint 4 by
+# 0.87 rad found no line at 1 cm, one at 5 mm with 0.2 rad between waypoints; its
+# straight joint move strayed 49 mm and pushed the cylinder off the table).
+LINE_REFINEMENTS = (1, 2, 4)
 # Followed only where the straight joint move strays further than this (m) from the
 # tool's line: a line takes ~0.3 s longer (it is crossed at the pace of its slowest
 # stretch), and most straight moves stray by 1-2 mm.
@@ -283,12 +289,21 @@ class _ActionPlanner:
 
     def _tool_line(self, a: Vector, b: Vector) -> list[Vector] | None:
         """Joint waypoints from a to b along which the tool moves in a straight line
-        (and turns evenly); None where IK loses the line or jumps."""
+        (and turns evenly); None where IK loses the line or jumps at every step tried."""
+        for refinement in LINE_REFINEMENTS:
+            line = self._tool_line_at(a, b, LINE_STEP / refinement, LINE_TURN_STEP / refinement)
+            if line is not None:
+                return line
+        return None
+
+    def _tool_line_at(
+        self, a: Vector, b: Vector, step: float, turn_step: float
+    ) -> list[Vector] | None:
         ik = self._ik()
         start, end = ik.tool_pose(a), ik.tool_pose(b)
         distance = float(np.linalg.norm(end.translation - start.translation))
         turn = float(np.linalg.norm(pin.log3(start.rotation.T @ end.rotation)))
-        n = max(1, math.ceil(max(distance / LINE_STEP, turn / LINE_TURN_STEP)))
+        n = max(1, math.ceil(max(distance / step, turn / turn_step)))
         rng = np.random.default_rng(0)  # LOCAL_OPTIONS makes no random restarts
         out = [a]
         for k in range(1, n):

@@ -545,10 +545,29 @@ def test_a_smooth_curve_is_timed_within_the_limits_without_stopping(scale: float
     assert tr.duration < 0.8 * exact.duration
 
 
-def test_an_engage_that_strays_in_joint_space_follows_the_tool_line() -> None:
-    """Measured on non_monotonic/8_cylinders (Panda): the straight joint move of this
-    engage takes the tool 28 mm off the line to the grasp, with 25 mm between either
-    open finger and the cylinder."""
+# Measured on non_monotonic/8_cylinders (Panda), engages of unstack(object_0, surface_4):
+# (pre_q, q, post_q, the grasp's pitch). The first's straight joint move takes the tool
+# 28 mm off the line to the grasp, with 25 mm between either open finger and the
+# cylinder; the second's 49 mm (it pushed the cylinder off the table), and near the
+# stretched arm its line is found only at a step finer than 1 cm.
+STRAYING_ENGAGES = {
+    "28 mm": (
+        [2.69085, -1.0257, -2.73056, -1.33323, -2.63904, 2.17186, 0.10263],
+        [2.75039, -1.50078, -2.58234, -0.47767, -2.6691, 2.52051, -0.18945],
+        [2.69718, -1.32985, -2.59737, -0.68718, -2.61939, 2.47684, -0.19661],
+        (-math.pi / 2, -0.90796, math.pi / 2),
+    ),
+    "49 mm, stretched": (
+        [-0.35265, 0.96852, -0.02098, -1.32065, 2.52106, 2.31214, 1.25426],
+        [-0.18537, 1.49018, -0.40334, -0.44621, 2.59334, 2.59554, 1.685],
+        [-0.1567, 1.30209, -0.35938, -0.66534, 2.5428, 2.56084, 1.66853],
+        (math.pi / 2, -1.49119, -math.pi / 2),
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(STRAYING_ENGAGES))
+def test_an_engage_that_strays_in_joint_space_follows_the_tool_line(case: str) -> None:
     full = load_scene("non_monotonic/8_cylinders")
     # object_1 (at surface_5, beside it) had been moved away by then
     objects = [
@@ -558,14 +577,13 @@ def test_an_engage_that_strays_in_joint_space_follows_the_tool_line() -> None:
     ]
     scene = full.model_copy(update={"objects": objects})
     robot = load_robot("panda")
-    pre = np.array([2.69085, -1.0257, -2.73056, -1.33323, -2.63904, 2.17186, 0.10263])
-    q = np.array([2.75039, -1.50078, -2.58234, -0.47767, -2.6691, 2.52051, -0.18945])
-    post = np.array([2.69718, -1.32985, -2.59737, -0.68718, -2.61939, 2.47684, -0.19661])
+    pre_q, q_grasp, post_q, grasp_rpy = STRAYING_ENGAGES[case]
+    pre, q, post = np.array(pre_q), np.array(q_grasp), np.array(post_q)
     obj = scene.object("object_0")
     pick = ActionGeometry(
         action=Action(name="unstack", args=["object_0", "surface_4"]), object_id="object_0",
         pre_q=list(pre), q=list(q), post_q=list(post),
-        grasp=Pose(xyz=(0.08, 0.0, 0.0), rpy=(-math.pi / 2, -0.90796, math.pi / 2)),
+        grasp=Pose(xyz=(0.08, 0.0, 0.0), rpy=grasp_rpy),
         object_pose=obj.pose,
     )
     ik = IkSolver(robot)
