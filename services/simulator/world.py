@@ -340,6 +340,8 @@ class SimWorld:
         # opening finger dragged the object with it (measured: a released cylinder left
         # touching one pad, 30 mm from the other, and toppled by the retreat).
         self._anchor_fingers(False)
+        if released is not None:
+            self._drop_pad_contacts(released)
         target = self.robot_facts.finger_open
         limit = self._steps_for(ph.gripper_max_s)
         pos, _ = self._finger_state()
@@ -354,6 +356,25 @@ class SimWorld:
             if ramp == target and all(abs(x - target) < 1e-4 for x in pos):
                 return k
         return limit + (self._unlock_fingers(released, target) if released else 0)
+
+    def _drop_pad_contacts(self, released: str) -> None:
+        """Starts the pads' contacts with the object being let go afresh (one step
+        without them, the object standing on its support).
+
+        Turning the friction anchors off leaves the contact points already made
+        anchored: measured on non_monotonic/8_cylinders (Panda, baseline, seeds 3 and
+        4), a cylinder set down at surface_8 or surface_9 followed the opening left pad
+        1.5 cm, stayed leaning on it, and the retreat dragged it 8 cm off its slot."""
+        body = self._body(released)
+        pads = [
+            f for f in self._fingers if self._p.getContactPoints(self._robot, body, linkIndexA=f)
+        ]
+        for finger in pads:
+            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 0)
+        if pads:
+            self._step()
+        for finger in pads:
+            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 1)
 
     def _unlock_fingers(self, released: str, target: float) -> int:
         """Steps spent freeing fingers that stayed shut on the object just released.

@@ -360,6 +360,45 @@ def test_a_cylinder_held_high_does_not_creep_in_the_grip_on_fast_carries(
         assert turned < 2.5, f"turned {turned:.1f} degrees in the grip"
 
 
+def test_a_cylinder_let_go_at_a_far_slot_touches_neither_pad(sim: Simulator) -> None:
+    """Set down at non_monotonic/8_cylinders' surface_9 after a lift, and let go: the
+    cylinder stands where it was and the open pads are off it. (In whole runs, seeds 3
+    and 4 of the Panda's baseline, one followed a pad 1.5 cm while the pads' contacts
+    stayed anchored; the pads' contacts now start afresh as they open.)"""
+    table = load_scene("non_monotonic/8_cylinders").surface("table")
+    shape = Cylinder(radius=0.015, height=0.2)
+    slot = MovableObject(id="cyl", geometry=shape, pose=Pose(xyz=(-0.1, 0.9, table.top_z() + 0.1)))
+    scene = Scene(name="slot_9", surfaces=[table], objects=[slot], goal=Goal(holding="cyl"))
+    sim.create(CreateWorld(run_id="s", scene=scene))
+    start = np.array(sim.observe(RunRef(run_id="s")).objects["cyl"].xyz)
+    ik, rng = IkSolver(load_robot("panda")), np.random.default_rng(0)
+    object_frame = pin.SE3(np.eye(3), start)
+    for k in range(120):
+        tool = object_frame * grasps.tool_in_object(shape, 2 * math.pi * k / 120, 0.9)
+        q_grasp = ik.solve(tool, HOME, rng)
+        if q_grasp is not None:
+            break
+    assert q_grasp is not None
+    line = [
+        ik.solve(grasps.backed_off(tool, 0.08 * (1 - s)), q_grasp, rng)
+        for s in np.linspace(0, 1, 9)
+    ]
+    q_lift = ik.solve(grasps.lifted(tool, 0.05), q_grasp, rng)
+    assert q_lift is not None and all(q is not None for q in line)
+    path = [q for q in line if q is not None]
+    reply = sim.execute(
+        request("s", "close", approach=smooth([HOME, path[0]]), engage=smooth(path, speed=0.2))
+    )
+    assert reply.holding == "cyl"
+    sim.execute(request("s", "close", approach=smooth([q_grasp, q_lift, q_grasp], speed=0.5)))
+    assert all(sim.world("s").touching("cyl"))
+    reply = sim.execute(request("s", "open", retreat=smooth(path[::-1], speed=0.2)))
+    assert reply.holding is None
+    after = sim.observe(RunRef(run_id="s")).objects["cyl"]
+    assert float(np.linalg.norm(np.subtract(after.xyz, start))) < 0.004
+    assert not any(sim.world("s").touching("cyl"))
+
+
 def check_grasp_is_object_in_tool_frame(world: SimWorld, obs: Observation) -> None:
     assert obs.grasp is not None and obs.holding is not None
     tool_pos, tool_quat = world.tool_transform()
