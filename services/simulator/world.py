@@ -366,15 +366,21 @@ class SimWorld:
         4), a cylinder set down at surface_8 or surface_9 followed the opening left pad
         1.5 cm, stayed leaning on it, and the retreat dragged it 8 cm off its slot."""
         body = self._body(released)
-        pads = [
-            f for f in self._fingers if self._p.getContactPoints(self._robot, body, linkIndexA=f)
-        ]
-        for finger in pads:
-            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 0)
+        pads = self._pads_on(body)
+        self._collide_pads(body, pads, False)
         if pads:
             self._step()
+        self._collide_pads(body, pads, True)
+
+    def _pads_on(self, body: int) -> list[int]:
+        """The finger links in contact with `body`."""
+        return [
+            f for f in self._fingers if self._p.getContactPoints(self._robot, body, linkIndexA=f)
+        ]
+
+    def _collide_pads(self, body: int, pads: list[int], on: bool) -> None:
         for finger in pads:
-            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 1)
+            self._p.setCollisionFilterPair(self._robot, body, finger, -1, int(on))
 
     def _unlock_fingers(self, released: str, target: float) -> int:
         """Steps spent freeing fingers that stayed shut on the object just released.
@@ -387,19 +393,16 @@ class SimWorld:
         open, and then collide again. Only with that object: a finger held back by
         a neighbour is a real contact."""
         body = self._body(released)
-        touching = self._p.getContactPoints
-        locked = [f for f in self._fingers if touching(self._robot, body, linkIndexA=f)]
+        locked = self._pads_on(body)
         if not locked:
             return 0
-        for finger in locked:
-            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 0)
+        self._collide_pads(body, locked, False)
         self._command_fingers_to(target)
         steps, limit = 0, self._steps_for(self.physics.gripper_max_s)
         while steps < limit and not all(abs(x - target) < 1e-4 for x in self._finger_state()[0]):
             self._step()
             steps += 1
-        for finger in locked:
-            self._p.setCollisionFilterPair(self._robot, body, finger, -1, 1)
+        self._collide_pads(body, locked, True)
         return steps
 
     # ------------------------------------------------------------------ actions

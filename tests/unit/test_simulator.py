@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 from typing import Literal
 
 import numpy as np
@@ -292,6 +293,42 @@ def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simul
     assert min(world.fingers()) > 0.01
 
 
+@dataclass
+class HighGrasp:
+    """A lone cylinder at a far slot of non_monotonic/8_cylinders, and the Panda's
+    first side grasp of it at 0.9 of its height (of 120 yaws; only a few reach)."""
+
+    start: Vec  # where it stands after settling
+    ik: IkSolver
+    rng: np.random.Generator
+    tool: pin.SE3  # the grasp's tool pose
+    q_grasp: Vec
+    line: list[Vec]  # straight in from 0.08 m back to the grasp
+
+
+def high_grasp_at(sim: Simulator, run_id: str, xy: tuple[float, float], points: int) -> HighGrasp:
+    table = load_scene("non_monotonic/8_cylinders").surface("table")
+    shape = Cylinder(radius=0.015, height=0.2)
+    cyl = MovableObject(id="cyl", geometry=shape, pose=Pose(xyz=(*xy, table.top_z() + 0.1)))
+    scene = Scene(name=run_id, surfaces=[table], objects=[cyl], goal=Goal(holding="cyl"))
+    sim.create(CreateWorld(run_id=run_id, scene=scene))
+    start = np.array(sim.observe(RunRef(run_id=run_id)).objects["cyl"].xyz)
+    ik, rng = IkSolver(load_robot("panda")), np.random.default_rng(0)
+    object_frame = pin.SE3(np.eye(3), start)
+    for k in range(120):
+        tool = object_frame * grasps.tool_in_object(shape, 2 * math.pi * k / 120, 0.9)
+        q_grasp = ik.solve(tool, HOME, rng)
+        if q_grasp is not None:
+            break
+    assert q_grasp is not None
+    line = [
+        ik.solve(grasps.backed_off(tool, 0.08 * (1 - s)), q_grasp, rng)
+        for s in np.linspace(0, 1, points)
+    ]
+    assert all(q is not None for q in line)
+    return HighGrasp(start, ik, rng, tool, q_grasp, [q for q in line if q is not None])
+
+
 def test_a_cylinder_held_high_does_not_creep_in_the_grip_on_fast_carries(
     sim: Simulator,
 ) -> None:
@@ -299,18 +336,11 @@ def test_a_cylinder_held_high_does_not_creep_in_the_grip_on_fast_carries(
     slots), a cylinder hangs 8 cm below the pads. Carried four times at up to 2 rad/s
     with nothing touching it, at 50 solver iterations it crept round the closing axis
     by 6.5, 12, 14 and 34 degrees; with the hand closed the solver runs longer."""
-    table = load_scene("non_monotonic/8_cylinders").surface("table")
-    shape = Cylinder(radius=0.015, height=0.2)
-    corner = MovableObject(
-        id="cyl", geometry=shape, pose=Pose(xyz=(0.9, -0.25, table.top_z() + 0.1))
-    )
-    scene = Scene(name="corner", surfaces=[table], objects=[corner], goal=Goal(holding="cyl"))
-    sim.create(CreateWorld(run_id="c", scene=scene))
-    at = np.array(sim.observe(RunRef(run_id="c")).objects["cyl"].xyz)
-    ik, rng = IkSolver(load_robot("panda")), np.random.default_rng(0)
+    g = high_grasp_at(sim, "c", (0.9, -0.25), points=6)
+    at, q_grasp, approach = g.start, g.q_grasp, g.line
 
     def solve(target: pin.SE3, seed: Vec) -> Vec | None:
-        return ik.solve(target, seed, rng)
+        return g.ik.solve(target, seed, g.rng)
 
     def tool_at(xyz: Vec, seed: Vec) -> Vec:
         """A level side grasp pose at `xyz`, the hand from the base's side if it can."""
@@ -322,17 +352,8 @@ def test_a_cylinder_held_high_does_not_creep_in_the_grip_on_fast_carries(
                 return q
         raise AssertionError(f"no IK at {xyz}")
 
-    object_frame = pin.SE3(np.eye(3), at)
-    for k in range(120):
-        tool = object_frame * grasps.tool_in_object(shape, 2 * math.pi * k / 120, 0.9)
-        q_grasp = solve(tool, HOME)
-        if q_grasp is not None:
-            break
-    assert q_grasp is not None
-    line = [solve(grasps.backed_off(tool, 0.08 * (1 - s)), q_grasp) for s in np.linspace(0, 1, 6)]
-    q_lift = solve(grasps.lifted(tool, 0.1), q_grasp)
-    assert q_lift is not None and all(q is not None for q in line)
-    approach = [q for q in line if q is not None]
+    q_lift = solve(grasps.lifted(g.tool, 0.1), q_grasp)
+    assert q_lift is not None
     reply = sim.execute(
         request(
             "c",
@@ -364,28 +385,12 @@ def test_a_cylinder_let_go_at_a_far_slot_touches_neither_pad(sim: Simulator) -> 
     """Set down at non_monotonic/8_cylinders' surface_9 after a lift, and let go: the
     cylinder stands where it was and the open pads are off it. (In whole runs, seeds 3
     and 4 of the Panda's baseline, one followed a pad 1.5 cm while the pads' contacts
-    stayed anchored; the pads' contacts now start afresh as they open.)"""
-    table = load_scene("non_monotonic/8_cylinders").surface("table")
-    shape = Cylinder(radius=0.015, height=0.2)
-    slot = MovableObject(id="cyl", geometry=shape, pose=Pose(xyz=(-0.1, 0.9, table.top_z() + 0.1)))
-    scene = Scene(name="slot_9", surfaces=[table], objects=[slot], goal=Goal(holding="cyl"))
-    sim.create(CreateWorld(run_id="s", scene=scene))
-    start = np.array(sim.observe(RunRef(run_id="s")).objects["cyl"].xyz)
-    ik, rng = IkSolver(load_robot("panda")), np.random.default_rng(0)
-    object_frame = pin.SE3(np.eye(3), start)
-    for k in range(120):
-        tool = object_frame * grasps.tool_in_object(shape, 2 * math.pi * k / 120, 0.9)
-        q_grasp = ik.solve(tool, HOME, rng)
-        if q_grasp is not None:
-            break
-    assert q_grasp is not None
-    line = [
-        ik.solve(grasps.backed_off(tool, 0.08 * (1 - s)), q_grasp, rng)
-        for s in np.linspace(0, 1, 9)
-    ]
-    q_lift = ik.solve(grasps.lifted(tool, 0.05), q_grasp, rng)
-    assert q_lift is not None and all(q is not None for q in line)
-    path = [q for q in line if q is not None]
+    stayed anchored; the pads' contacts now start afresh as they open. This lone
+    set-down does not reproduce that: it checks the release, not the fix.)"""
+    g = high_grasp_at(sim, "s", (-0.1, 0.9), points=9)
+    start, q_grasp, path = g.start, g.q_grasp, g.line
+    q_lift = g.ik.solve(grasps.lifted(g.tool, 0.05), q_grasp, g.rng)
+    assert q_lift is not None
     reply = sim.execute(
         request("s", "close", approach=smooth([HOME, path[0]]), engage=smooth(path, speed=0.2))
     )
