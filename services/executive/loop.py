@@ -394,6 +394,11 @@ class Run:
         for p in reply.perturbations:
             self.perturbations += 1
             self.emit("perturbation", p)
+        # The binding is spent. Kept under its action's name, it would be the hint of
+        # the next pick or place of the same object: measured on
+        # clutter_table/35/problem_0 (Panda, h=4), 9 of 40 set-downs put an object
+        # moved out of the way back on the spot where it had been in the way.
+        self.cache.pop(str(g.action), None)
         self.kb.executed(g.action)
         return self._observe(), g
 

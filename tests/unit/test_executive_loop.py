@@ -280,6 +280,54 @@ def test_place_without_path_redraws_instead_of_forbidding_the_table() -> None:
     assert not [h for h in after.hints if h.action.name == "place"]
 
 
+class MovedTwice(ScriptedWorld):
+    """object_1 is moved out of the way twice before object_0 is picked; each binding
+    is tagged (its pre_q[0]) with the number of place(object_1) executed before it."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.checks: list[tuple[int, CheckRequest]] = []
+
+    def _places(self) -> int:
+        return self.executed.count("place(object_1, table)")
+
+    def plan(self, req: PlanRequest) -> PlanReply:
+        self.plans.append(req)
+        twice = [_act(n, "object_1") for n in ("pick", "place", "pick", "place")]
+        return PlanReply(status="solved", plan=[*twice, _act("pick", "object_0")])
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        self.checks.append((self._places(), req))
+        reply = super().check(req)
+        tag = [float(self._places()), *Q[1:]]
+        return reply.model_copy(
+            update={"geometry": [g.model_copy(update={"pre_q": tag}) for g in reply.geometry]}
+        )
+
+
+@pytest.mark.parametrize("horizon", [1, 2])
+def test_an_executed_binding_is_not_the_hint_of_the_next_move_of_its_object(
+    horizon: int,
+) -> None:
+    world = MovedTwice()
+    result, _ = _run(world, horizon=horizon)
+    assert result.status == "succeeded"
+    assert result.actions[:4] == [
+        "pick(object_1, table)", "place(object_1, table)",
+        "pick(object_1, table)", "place(object_1, table)",
+    ]
+    # Once object_1 has been set down, the set-down bound before is no one's hint: its
+    # spot is where the object is picked from next, in the way.
+    stale = [
+        (done, h.pre_q[0])
+        for done, c in world.checks
+        for h in c.hints
+        if str(h.action) == "place(object_1, table)" and h.pre_q[0] < done
+    ]
+    assert stale == []
+    assert any(done == 1 for done, _ in world.checks)
+
+
 class DeadEnd(ScriptedWorld):
     """Unsolvable while any obstructs fact is given, the first two times."""
 
