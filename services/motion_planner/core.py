@@ -90,9 +90,14 @@ CARRY_TILT_SLACK = 0.05
 # How far (rad, per joint) from a start in contact its contacts are tolerated.
 ESCAPE_RADIUS = 0.15
 # The search for a carry with room around the carried object (clearance.py) gets this
-# long (s) before the carry is searched for as tightly as the obstacles' margin allows:
-# where such a path exists, RRT-Connect finds one in a fraction of it.
-ROOMY_CARRY_TIMEOUT_S = 1.0
+# many validity checks (about 1 s of work on a quiet 2-core machine) before the carry
+# is searched for as tightly as the obstacles' margin allows: where such a path
+# exists, RRT-Connect finds one in a fraction of it. A bound in checks, not seconds:
+# bounded by 1 s of wall time, the search ended earlier on a busy machine and the
+# carry took the other path, so the same seeded run set an object down 1 mm away and
+# went on differently (clutter_table/35/problem_0, Panda, h=4, from the 21st set-down;
+# alone 33 picks, beside a bench run 73).
+ROOMY_CARRY_CHECKS = 12_000
 # Engage and retreat move the tool along a straight line: IK waypoints this far apart
 # (m, and rad of the tool's turn), each solved from the one before. A straight line in
 # joint space strays from it: measured on non_monotonic/8_cylinders (Panda), by up to
@@ -410,18 +415,24 @@ class _ActionPlanner:
                     clearance=room.CARRY_CLEARANCE,  # read here: tests turn it up
                 ),
             )
-            timeout = min(self.request.timeout_s, ROOMY_CARRY_TIMEOUT_S)
-            found = self._search(roomy, cost, 1, timeout)
+            found = self._search(
+                roomy, cost, 1, self.request.timeout_s, check_budget=ROOMY_CARRY_CHECKS
+            )
             if found.path is not None:
                 return found
         return self._search(seg, cost, self.request.attempts, self.request.timeout_s)
 
     def _search(
-        self, seg: _Segment, cost: SegmentCost, attempts: int, timeout_s: float
+        self,
+        seg: _Segment,
+        cost: SegmentCost,
+        attempts: int,
+        timeout_s: float,
+        check_budget: int | None = None,
     ) -> rrt.PlanOutcome:
         """Over the top (when the straight move is blocked), else up to `attempts`
-        RRT-Connect searches of `timeout_s` each."""
-        over = self._overhead(seg, cost, timeout_s)
+        RRT-Connect searches of `timeout_s` (and `check_budget` checks) each."""
+        over = self._overhead(seg, cost, timeout_s, check_budget)
         if over is not None:
             self.attempts += 1
             self.approach_waypoints = len(over.path or ())
@@ -439,6 +450,7 @@ class _ActionPlanner:
                 _attempt_seed(self.request.seed, attempt),
                 check_step=CHECK_STEP,
                 segment_cost=cost,
+                check_budget=check_budget,
             )
             self.checks += outcome.validity_checks
             self.rrt_s += outcome.planning_s
@@ -449,7 +461,7 @@ class _ActionPlanner:
         return outcome
 
     def _overhead(
-        self, seg: _Segment, cost: SegmentCost, timeout_s: float
+        self, seg: _Segment, cost: SegmentCost, timeout_s: float, check_budget: int | None
     ) -> rrt.PlanOutcome | None:
         """Up, across and down (overhead.py), tried before any search when the straight
         move is blocked; None when the direct move is free or this way is not."""
@@ -471,6 +483,7 @@ class _ActionPlanner:
                 seed,
                 check_step=CHECK_STEP,
                 segment_cost=cost,
+                check_budget=None if check_budget is None else max(1, check_budget // 2),
             )
             self.checks += out.validity_checks
             return out.path

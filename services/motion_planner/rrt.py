@@ -94,11 +94,20 @@ def solve(
     check_step: float = DEFAULT_CHECK_STEP,
     shortcut_iterations: int = 60,
     segment_cost: SegmentCost = euclidean_cost,
+    check_budget: int | None = None,
 ) -> PlanOutcome:
-    """Plan with RRT-Connect, simplify, verify densely; report how it went."""
+    """Plan with RRT-Connect, simplify, verify densely; report how it went.
+
+    The search ends at `timeout_s` of wall time, or once it has made `check_budget`
+    validity checks. A bound in checks ends at the same sample however busy the
+    machine is, so a seeded query gives the same path under load as on a quiet
+    machine (while the wall bound is not reached first).
+    """
     lo, hi, q0, q1 = _check_inputs(lower, upper, start, goal)
     if not timeout_s > 0:
         raise ValueError(f"timeout_s: must be > 0, got {timeout_s}")
+    if check_budget is not None and check_budget < 1:
+        raise ValueError(f"check_budget: must be >= 1, got {check_budget}")
     if not 0 < resolution <= 1:
         raise ValueError(f"resolution: must be in (0, 1], got {resolution}")
     if not check_step > 0:
@@ -126,20 +135,29 @@ def solve(
     # past a thin object between two checked states). Then search again at half the
     # resolution, until a path passes or the time is up.
     deadline = t0 + timeout_s
+    last_check = None if check_budget is None else counter.calls + check_budget
+
+    def spent() -> bool:
+        over_budget = last_check is not None and counter.calls >= last_check
+        return over_budget or time.perf_counter() >= deadline
+
     raw_count = 0
     path: list[Vector] | None = None
     while path is None:
-        if rounds > 0 and time.perf_counter() >= deadline:
+        if rounds > 0 and spent():
             return outcome(None, "unverified", raw_count,
                            f"no path found passed the dense check at {check_step:g} rad")
-        found = _rrt_connect(counter, lo, hi, q0, q1, deadline,
+        found = _rrt_connect(counter, lo, hi, q0, q1, spent,
                              _ompl_seed(seed, rounds), resolution / 2**rounds)
         rounds += 1
         if found is None:
             if rounds > 1:
                 return outcome(None, "unverified", raw_count,
                                f"no path found passed the dense check at {check_step:g} rad")
-            return outcome(None, "timeout", 0, f"RRT-Connect found no path in {timeout_s:g} s")
+            bound = f"{timeout_s:g} s" + (
+                "" if check_budget is None else f" or {check_budget} checks"
+            )
+            return outcome(None, "timeout", 0, f"RRT-Connect found no path in {bound}")
         raw, simplified = found
         raw_count = len(raw)
         if path_is_valid(counter, simplified, check_step):
@@ -158,7 +176,7 @@ def _rrt_connect(
     hi: Vector,
     q0: Vector,
     q1: Vector,
-    deadline: float,
+    spent: Callable[[], bool],
     ompl_seed: int,
     resolution: float,
 ) -> tuple[list[Vector], list[Vector]] | None:
@@ -176,7 +194,7 @@ def _rrt_connect(
             return False
 
     def stop() -> bool:
-        return bool(failure) or time.perf_counter() > deadline
+        return bool(failure) or spent()
 
     with _OMPL_LOCK:
         level = ou.getLogLevel()

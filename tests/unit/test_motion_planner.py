@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Callable
 from functools import partial
 
@@ -102,6 +103,34 @@ def test_invalid_ends_and_an_enclosed_goal_fail_without_a_path() -> None:
     assert out.status == "timeout" and out.path is None
 
 
+def test_a_search_bounded_in_checks_ends_at_the_same_sample_on_a_slow_machine() -> None:
+    def boxed(q: np.ndarray) -> bool:  # no path: the search runs to its bound
+        return not 0.2 < float(np.max(np.abs(q - GOAL))) < 0.4
+
+    fast = solve(boxed, LOWER, UPPER, START, GOAL, 30.0, 0, check_budget=1500)
+    slow = solve(_slowed(boxed), LOWER, UPPER, START, GOAL, 30.0, 0, check_budget=1500)
+    assert fast.status == slow.status == "timeout"
+    assert "1500 checks" in fast.message
+    assert 1500 <= fast.validity_checks < 1600
+    assert slow.validity_checks == fast.validity_checks
+    assert slow.planning_s > fast.planning_s
+    # A search that finds its path within the budget finds the same one either way.
+    a = solve(planning_valid, LOWER, UPPER, START, GOAL, 30.0, 11, check_budget=100_000)
+    b = solve(_slowed(planning_valid), LOWER, UPPER, START, GOAL, 30.0, 11,
+              check_budget=100_000)
+    assert a.status == b.status == "solved" and a.path is not None and b.path is not None
+    assert a.validity_checks == b.validity_checks
+    assert all(np.array_equal(p, q) for p, q in zip(a.path, b.path, strict=True))
+
+
+def _slowed(valid: Callable[[np.ndarray], bool]) -> Callable[[np.ndarray], bool]:
+    def slow(q: np.ndarray) -> bool:
+        time.sleep(2e-5)  # every check several times as slow, as on a busy machine
+        return valid(q)
+
+    return slow
+
+
 def test_bad_planner_input_names_the_field() -> None:
     with pytest.raises(ValueError, match="start: joint 0"):
         solve(true_valid, LOWER, UPPER, START - 10.0, GOAL, 1.0, 0)
@@ -109,6 +138,8 @@ def test_bad_planner_input_names_the_field() -> None:
         solve(true_valid, LOWER, UPPER, START, GOAL[:3], 1.0, 0)
     with pytest.raises(ValueError, match="timeout_s"):
         solve(true_valid, LOWER, UPPER, START, GOAL, 0.0, 0)
+    with pytest.raises(ValueError, match="check_budget"):
+        solve(true_valid, LOWER, UPPER, START, GOAL, 1.0, 0, check_budget=0)
 
 
 def test_an_exception_in_the_validity_function_reaches_the_caller() -> None:
