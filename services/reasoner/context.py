@@ -62,6 +62,13 @@ class ReasonerOptions:
     # Spots closer than this (m) to the strip from the robot base to the goal's object
     # are tried last.
     corridor_half_width: float = 0.12
+    # Per object whose picking a spot would obstruct (the spot within `fan_radius` of
+    # it, on its side towards the robot), in metres of open space.
+    fan_weight: float = 0.03
+    fan_radius: float = 0.4
+    # Spots farther than this (m) from the base are tried last (with the fan on): at
+    # 0.87 m a third of the Panda's side-grasp yaws have IK, at 0.93 m 3 in 120.
+    comfortable_reach: float = 0.8
 
 
 @dataclass

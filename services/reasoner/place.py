@@ -112,6 +112,20 @@ def candidate_spots(
     score = np.minimum(gaps[idx], opts.open_space)
     if carry is not None:
         score = score - opts.carry_weight * carry[idx]
+    if opts.fan_weight > 0 and others:
+        # Behind the hand that picks an object come its wrist and forearm, low over the
+        # table: a spot within `fan_radius` of an object, on its side towards the
+        # robot, is where the placed object would be the next obstruction.
+        base = np.asarray(ctx.base_xy)
+        centres = np.array([o.pose.xyz[:2] for o in others])
+        rel = xy[idx][:, None, :] - centres[None, :, :]
+        near_it = np.linalg.norm(rel, axis=2) < opts.fan_radius
+        facing = np.einsum("skd,kd->sk", rel, base[None, :] - centres) > 0
+        score = score - opts.fan_weight * np.sum(near_it & facing, axis=1)
+        # Those spots are mostly behind the clutter, and the far ones have few yaws
+        # the arm reaches: tried last, they cost no IK while a nearer one does.
+        far = np.linalg.norm(xy[idx] - base[None, :], axis=1) > opts.comfortable_reach
+        score = score - far * 1.0
     if ctx.corridor_to is not None:
         # The arm reaches the goal's object over the strip from its base to it; a
         # spot there would make the placed object the next obstruction.

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pinocchio as pin
@@ -476,6 +477,46 @@ def test_an_object_is_set_down_near_where_it_was_picked_but_out_of_its_old_spot(
         carry = math.dist(placement.xyz[:2], src[:2])
         # The table is open all around: the nearest open spot, not a random one.
         assert opts.min_carry <= carry < opts.min_carry + 0.05
+
+
+def _picks_obstructed_from(xy: tuple[float, ...], scene: Scene, placed: str, radius: float) -> int:
+    """The objects whose picking a spot would be in the way of: within `radius` of them,
+    on their side towards the robot (at the origin)."""
+    n = 0
+    for o in scene.objects:
+        centre = np.array(o.pose.xyz[:2])
+        rel = np.array(xy) - centre
+        if o.id != placed and np.linalg.norm(rel) < radius and rel @ -centre > 0:
+            n += 1
+    return n
+
+
+@pytest.mark.parametrize("obj", ["object_11", "object_7", "object_3"])
+def test_an_object_moved_out_of_the_way_is_not_set_down_in_front_of_others(
+    robot: RobotModel, clutter: Scene, obj: str
+) -> None:
+    from services.reasoner.context import ReasonerOptions
+
+    def placed(opts: ReasonerOptions, seed: int) -> tuple[float, ...]:
+        reply = check(
+            CheckRequest(
+                state=home_state(clutter, robot),
+                actions=[act("pick", obj), act("place", obj)],
+                seed=seed,
+            ),
+            opts,
+        )
+        assert reply.failure is None, reply.failure
+        assert reply.geometry[1].placement is not None
+        return reply.geometry[1].placement.xyz[:2]
+
+    opts = ReasonerOptions()
+    for seed in range(2):
+        spot = placed(opts, seed)
+        assert _picks_obstructed_from(spot, clutter, obj, opts.fan_radius) <= 1, spot
+        # Ranked by open space and carry alone, the spot is in front of 6 to 8 others.
+        alone = placed(replace(opts, fan_weight=0.0), seed)
+        assert _picks_obstructed_from(alone, clutter, obj, opts.fan_radius) >= 5, alone
 
 
 def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
