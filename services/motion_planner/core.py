@@ -96,7 +96,7 @@ ESCAPE_RADIUS = 0.15
 # bounded by 1 s of wall time, the search ended earlier on a busy machine and the
 # carry took the other path, so the same seeded run set an object down 1 mm away and
 # went on differently (clutter_table/35/problem_0, Panda, h=4, from the 21st set-down;
-# alone 33 picks, beside a bench run 73).
+# alone 33 picks, beside a bench run 74).
 ROOMY_CARRY_CHECKS = 12_000
 # Engage and retreat move the tool along a straight line: IK waypoints this far apart
 # (m, and rad of the tool's turn), each solved from the one before. A straight line in
