@@ -23,6 +23,8 @@ from services.geometry.robot import FloatArray, RobotModel
 from services.geometry.transforms import pose_to_se3
 
 SAFETY_MARGIN = 0.005
+# Penetration (m) `CollisionWorld.tool_collisions` overlooks; well inside the margin.
+HAND_CHECK_SLACK = 0.002
 SELF = "self"
 
 
@@ -50,6 +52,17 @@ def holding_width(shape: Box | Cylinder, grasp: pin.SE3) -> float:
         radial = float(np.sqrt(max(0.0, 1.0 - axis_y * axis_y)))
         return shape.radius * radial + 0.5 * shape.height * axis_y
     return float(np.sum(np.abs(r[1, :]) * np.asarray(shape.size)) / 2.0)
+
+
+# A shape of the hand, its placement in the tool frame, and a bounding sphere (centre
+# in the shape's frame, radius).
+HandPart = tuple[coal.CollisionGeometry, pin.SE3, FloatArray, float]
+
+
+def _bound(geometry: coal.CollisionGeometry) -> float:
+    """A radius about the shape's own origin that holds all of it."""
+    geometry.computeLocalAABB()
+    return float(np.linalg.norm(geometry.aabb_center)) + float(geometry.aabb_radius)
 
 
 class CollisionWorld:
@@ -86,6 +99,10 @@ class CollisionWorld:
         self._held: HeldObject | None = None
         self._check_held(state.held, "state.held")
         self._held = state.held
+        # The hand's shapes for `tool_collisions`, made when first asked for.
+        self._hand: list[HandPart] = []
+        self._hand_held_part = -1
+        self._hand_key: float | None = None
         self._build()
 
     # ------------------------------------------------------------------ public
@@ -158,6 +175,87 @@ class CollisionWorld:
             self._robot.model, self._data, self._broadphase, fq, True
         )
 
+    def tool_collisions(
+        self,
+        tool: pin.SE3,
+        ignore: Collection[str] = (),
+        held_may_touch: Collection[str] = (),
+    ) -> set[str]:
+        """Ids of scene objects / surfaces touched by the hand (every link rigid with the
+        tool frame, and the fingers) or the held object, with the tool frame at `tool`
+        (world): what `collisions(q)` reports for those links at any q that puts the tool
+        there, so it answers without an IK solution. The rest of the arm is not checked.
+        """
+        parts = self._hand_parts()
+        local = self._base_inv * tool
+        ignored = ignore if isinstance(ignore, frozenset) else frozenset(ignore)
+        touch = held_may_touch if isinstance(held_may_touch, frozenset) else frozenset(
+            held_may_touch
+        )
+        held_ignored = self._held is not None and self._held.object_id in ignored
+        objects = self._gmodel.geometryObjects
+        ids = list(self._obstacle_geom)
+        gids = list(self._obstacle_geom.values())
+        centres = np.array([objects[g].placement.translation for g in gids])
+        radii = np.array([self._obstacle_radius[g] for g in gids])
+        # Bounding spheres first: only the pairs whose spheres meet reach coal.
+        placed = [local * rel for _, rel, _, _ in parts]
+        part_centres = np.array([p.act(c) for p, (_, _, c, _) in zip(placed, parts, strict=True)])
+        part_radii = np.array([r for _, _, _, r in parts])
+        gap = np.linalg.norm(part_centres[:, None, :] - centres[None, :, :], axis=2)
+        near = gap <= part_radii[:, None] + radii[None, :]
+        hits: set[str] = set()
+        request, result = coal.CollisionRequest(), coal.CollisionResult()
+        for k in np.flatnonzero(near.any(axis=0)):
+            oid = ids[k]
+            if oid in ignored:
+                continue
+            obstacle = objects[gids[k]]
+            o_tf = coal.Transform3s(obstacle.placement.rotation, obstacle.placement.translation)
+            for i in np.flatnonzero(near[:, k]):
+                geometry, _, _, _ = parts[i]
+                if i == self._hand_held_part and (held_ignored or oid in touch):
+                    continue
+                result.clear()
+                if coal.collide(
+                    geometry, coal.Transform3s(placed[i].rotation, placed[i].translation),
+                    self._slack_shape[gids[k]], o_tf, request, result,
+                ):
+                    hits.add(oid)
+                    break
+        return hits
+
+    def _hand_parts(self) -> list[HandPart]:
+        """The hand's (and held object's) shapes: each with its placement in the tool
+        frame and a bounding sphere (centre in its own frame, radius), for the current
+        finger opening; made when first asked for."""
+        key = self._finger
+        if self._hand_key == key:
+            return self._hand
+        robot = self._robot
+        tool = robot.model.frames[robot.tool_frame_id]
+        hand_joints = {int(tool.parentJoint)} | {
+            int(robot.model.getJointId(j)) for j in robot.facts.finger_joints
+        }
+        fq = self._full_q(robot.home)
+        pin.forwardKinematics(robot.model, self._data, fq)
+        pin.updateFramePlacement(robot.model, self._data, robot.tool_frame_id)
+        tool_inv = self._data.oMf[robot.tool_frame_id].inverse()
+        parts: list[HandPart] = []
+        self._hand_held_part = -1
+        obstacles = set(self._obstacle_geom.values())
+        for gid, go in enumerate(self._gmodel.geometryObjects):
+            if gid in obstacles or int(go.parentJoint) not in hand_joints:
+                continue
+            rel = tool_inv * self._data.oMi[int(go.parentJoint)] * go.placement
+            go.geometry.computeLocalAABB()
+            centre = np.array(go.geometry.aabb_center, dtype=np.float64)
+            if gid == self._held_geom:
+                self._hand_held_part = len(parts)
+            parts.append((go.geometry, rel, centre, float(go.geometry.aabb_radius)))
+        self._hand, self._hand_key = parts, key
+        return parts
+
     def tool_pose(self, q: npt.ArrayLike) -> pin.SE3:
         """The tool frame in the world frame."""
         fq = self._full_q(q)
@@ -185,6 +283,7 @@ class CollisionWorld:
             grasp = pose_to_se3(held.grasp)
             self._gmodel.geometryObjects[self._held_geom].placement = self._tool_mount * grasp
             self._finger = self._finger_for(held)
+            self._hand_key = None  # the held object's place in the hand changed
         else:
             self._build()
 
@@ -269,10 +368,21 @@ class CollisionWorld:
                 continue
             obstacles.append((o.id, pose_to_se3(self._poses[o.id]),
                               inflated(o.geometry, self._margin), False))
+        # The same obstacles HAND_CHECK_SLACK smaller, for `tool_collisions`: a contact
+        # that shallow is left to `collisions` to decide (right at the margin GJK's
+        # answer depends on its starting guess), so the quick check never turns down
+        # what the full one lets through.
+        self._slack_shape: dict[int, coal.CollisionGeometry] = {}
+        self._hand_key = None  # the hand's shapes are made again for this model
+        slack = self._margin - HAND_CHECK_SLACK
         for oid, pose, geometry, is_surface in obstacles:
             gid = gm.addGeometryObject(
                 pin.GeometryObject(f"obstacle:{oid}", 0, 0, self._base_inv * pose, geometry)
             )
+            exact: Box | Cylinder = (
+                Box(size=self._surfaces[oid].size) if is_surface else self._objects[oid].geometry
+            )
+            self._slack_shape[gid] = inflated(exact, max(slack, 0.0))
             self._obstacle_geom[oid] = gid
             # Links fixed to the world cannot change their contact with a support (the
             # robot is mounted on the table); against objects they still count.
@@ -282,6 +392,12 @@ class CollisionWorld:
 
         self._gmodel = gm
         self._gdata = gm.createData()
+        self._obstacle_radius = {
+            gid: _bound(gm.geometryObjects[gid].geometry) for gid in self._obstacle_geom.values()
+        }
+        self._hand = []
+        self._hand_held_part = -1
+        self._hand_key = None
         self._pair_label: list[str] = labels
         self._pair_is_held = [
             self._held_geom >= 0 and self._held_geom in (p.first, p.second)

@@ -53,6 +53,11 @@ class ReasonerOptions:
     # Yaws of one spot are tried in order of preference; after this many IK failures
     # the spot is abandoned (the remaining yaws face away from the robot).
     spot_ik_failures: int = 12
+    # A set-down yaw whose hand (or held object) already touches something with the
+    # tool at the release pose is turned down before any IK: no arm configuration
+    # reaching that pose can be free. In a crowd most yaws of a spot are such, each
+    # had cost a full IK search (4 restarts) to find out.
+    hand_check_first: bool = True
     # When a later action in the same horizon is blocked by an object this check has
     # just placed, the placement is drawn again (away from the spot that blocked) up
     # to this many times before the failure is reported.

@@ -309,6 +309,27 @@ def bind_place(
         ),
         None,
     )
+    def attempt(placement: Pose, tool: pin.SE3, order: int) -> PlaceConfigs | Blockage | None:
+        """The configurations if free, else what the candidate hits; None: no IK."""
+        released.set_object_pose(obj_id, placement)
+        q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, release_free, opts.ik)
+        at = q if q is not None else rejected
+        if at is None:
+            return None
+        pre_q = ctx.ik.solve(grasps.lifted(tool), at, ctx.rng, opts.local_ik)
+        post_q = ctx.ik.solve(grasps.backed_off(tool), at, ctx.rng, opts.local_ik)
+        if pre_q is None or post_q is None:
+            return None
+        configs = PlaceConfigs(pre_q=pre_q, q=at, post_q=post_q, placement=placement)
+        if q is not None and _place_valid(holding, released, obj_id, surface_id, configs):
+            return configs
+        hits = _place_hits(holding, released, obj_id, surface_id, configs)
+        return blockage(hits, object_ids, {obj_id}, order)
+
+    # Yaws turned down by the hand check, in order: if no spot is found they go
+    # through IK after all, so the failure names what it would have named without the
+    # check (and says "no IK" where there is none).
+    skipped: list[tuple[Pose, pin.SE3, int]] = []
     for spot in spots:
         failures = 0
         yaws = _ordered_yaws(ctx, spot, tool_in_object)
@@ -317,15 +338,16 @@ def bind_place(
         for yaw in yaws:
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
-            released.set_object_pose(obj_id, placement)
             tool = pose_to_se3(placement) * tool_in_object
-            q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, release_free, opts.ik)
-            at = q if q is not None else rejected
-            pre_q = post_q = None
-            if at is not None:
-                pre_q = ctx.ik.solve(grasps.lifted(tool), at, ctx.rng, opts.local_ik)
-                post_q = ctx.ik.solve(grasps.backed_off(tool), at, ctx.rng, opts.local_ik)
-            if at is None or pre_q is None or post_q is None:
+            if opts.hand_check_first:
+                released.set_object_pose(obj_id, placement)
+                if holding.tool_collisions(
+                    tool, held_may_touch=(surface_id,)
+                ) or released.tool_collisions(tool, ignore=(obj_id,)):
+                    skipped.append((placement, tool, order))
+                    continue
+            outcome = attempt(placement, tool, order)
+            if outcome is None:
                 failures += 1
                 # A slot is the only spot there is: every yaw is tried (at the edge of
                 # the reach only a few have an IK solution, and with an object that
@@ -333,15 +355,16 @@ def bind_place(
                 if failures >= opts.spot_ik_failures and support.slot_pose is None:
                     break
                 continue
-            configs = PlaceConfigs(pre_q=pre_q, q=at, post_q=post_q, placement=placement)
-            if q is not None and _place_valid(holding, released, obj_id, surface_id, configs):
-                return _geometry(ctx, obj, held, configs), configs
-            candidate = blockage(
-                _place_hits(holding, released, obj_id, surface_id, configs),
-                object_ids, {obj_id}, order,
-            )
-            if better(candidate, best):
-                best = candidate
+            if isinstance(outcome, PlaceConfigs):
+                return _geometry(ctx, obj, held, outcome), outcome
+            if better(outcome, best):
+                best = outcome
+    for placement, tool, order in skipped:
+        outcome = attempt(placement, tool, order)
+        if isinstance(outcome, PlaceConfigs):  # a contact within the check's slack
+            return _geometry(ctx, obj, held, outcome), outcome
+        if outcome is not None and better(outcome, best):
+            best = outcome
 
     blockers = list(best.movable) if best is not None else []
     if best is None:

@@ -177,6 +177,51 @@ def test_open_fingers_clear_the_can_but_the_palm_does_not(robot: RobotModel) -> 
     assert not world.is_valid(q)
 
 
+def test_the_hand_at_a_tool_pose_touches_what_the_robot_there_touches(robot: RobotModel) -> None:
+    # No IK needed: the palm pushed into the can, at the tool pose alone.
+    scene = lone_scene()
+    world = CollisionWorld(robot, state(scene, robot))
+    assert world.tool_collisions(side_grasp_target(scene)) == set()
+    assert world.tool_collisions(pushed_in(scene)) == {"can"}
+    assert world.tool_collisions(pushed_in(scene), ignore=("can",)) == set()
+    assert world.tool_collisions(top_down(0.5, -0.1, TABLE.top_z())) == {"table"}
+    world.set_object_pose("can", Pose(xyz=(0.6, 0.3, 0.096)))
+    assert world.tool_collisions(pushed_in(scene)) == set()
+    # Holding the can, the can itself may rest on the table; the hand may not.
+    tool_in_obj = grasps.tool_in_object(CYL, math.pi)
+    held = HeldObject(object_id="can", grasp=se3_to_pose(grasps.grasp_of(tool_in_obj)))
+    holding = CollisionWorld(robot, state(scene, robot, held))
+    assert holding.tool_collisions(side_grasp_target(scene)) == {"table"}
+    assert holding.tool_collisions(side_grasp_target(scene), held_may_touch=("table",)) == set()
+    # Re-gripped 6 cm higher up the can, lifted 5 cm, the can's bottom is in the table.
+    lifted = grasps.lifted(side_grasp_target(scene))
+    assert holding.tool_collisions(lifted) == set()
+    lower = translation(0.06, 0.0, 0.0) * pose_to_se3(held.grasp)
+    holding.set_held(HeldObject(object_id="can", grasp=se3_to_pose(lower)))
+    assert holding.tool_collisions(lifted) == {"table"}
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5"])
+def test_the_hand_alone_reports_a_part_of_what_the_whole_arm_hits_in_clutter(name: str) -> None:
+    robot = load_robot(name)
+    scene = load_scene("clutter_table/40/problem_12")
+    world = CollisionWorld(robot, state(scene, robot))
+    rng = np.random.default_rng(3)
+    solver = IkSolver(robot)
+    checked = with_hits = 0
+    for obj in scene.objects[:12]:
+        for yaw in grasps.side_grasp_yaws(0.1, 10):
+            tool = pose_to_se3(obj.pose) * grasps.tool_in_object(CYL, yaw)
+            q = solver.solve(tool, robot.home, rng)
+            if q is None:
+                continue
+            hand = world.tool_collisions(world.tool_pose(q), ignore=(obj.id,))
+            assert hand <= world.collisions(q, ignore=(obj.id,))
+            checked += 1
+            with_hits += bool(hand)
+    assert checked > 40 and with_hits > 10
+
+
 def test_limits_and_bad_input(robot: RobotModel) -> None:
     world = CollisionWorld(robot, state(lone_scene(), robot))
     beyond = robot.home.copy()

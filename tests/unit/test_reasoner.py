@@ -622,3 +622,25 @@ def test_at_the_edge_of_the_reach_the_yaws_between_the_samples_are_tried(
     assert tool.translation[2] == pytest.approx(
         obj.pose.xyz[2] + (top - 0.5) * obj.geometry.height, abs=1e-6  # type: ignore[union-attr]
     )
+
+
+def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik() -> None:
+    # A check from clutter_table/40/problem_12 (Panda, h=6, 16 actions in), written out
+    # by the executive: five cached actions and a new set-down of object_39 among 39
+    # others, where most yaws of the best-ranked spots put a finger into a neighbour.
+    from pathlib import Path
+
+    from services.reasoner.context import ReasonerOptions
+
+    data = Path(__file__).parent / "data" / "crowded_set_down.json"
+    request = CheckRequest.model_validate_json(data.read_text())
+    assert str(request.actions[-1]) == "place(object_39, table)"
+    quick = check(request)
+    slow = check(request, replace(ReasonerOptions(), hand_check_first=False))
+    for reply in (quick, slow):
+        assert reply.failure is None and len(reply.geometry) == 6
+        assert reply.cache_hits == 5
+    spot_quick, spot_slow = quick.geometry[5].placement, slow.geometry[5].placement
+    assert spot_quick is not None and spot_slow is not None
+    assert spot_quick.xyz == pytest.approx(spot_slow.xyz)  # the same spot...
+    assert quick.ik_calls < slow.ik_calls / 3  # ...for a fraction of the IK (455 vs 1736)
