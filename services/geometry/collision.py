@@ -59,10 +59,14 @@ def holding_width(shape: Box | Cylinder, grasp: pin.SE3) -> float:
 HandPart = tuple[coal.CollisionGeometry, pin.SE3, FloatArray, float]
 
 
-def _bound(geometry: coal.CollisionGeometry) -> float:
-    """A radius about the shape's own origin that holds all of it."""
+def _sphere(geometry: coal.CollisionGeometry) -> tuple[FloatArray, float]:
+    """A sphere (centre in the shape's frame, radius) that holds all of the shape."""
     geometry.computeLocalAABB()
-    return float(np.linalg.norm(geometry.aabb_center)) + float(geometry.aabb_radius)
+    return np.array(geometry.aabb_center, dtype=np.float64), float(geometry.aabb_radius)
+
+
+def _frozen(ids: Collection[str]) -> frozenset[str]:
+    return ids if isinstance(ids, frozenset) else frozenset(ids)
 
 
 class CollisionWorld:
@@ -188,22 +192,18 @@ class CollisionWorld:
         """
         parts = self._hand_parts()
         local = self._base_inv * tool
-        ignored = ignore if isinstance(ignore, frozenset) else frozenset(ignore)
-        touch = held_may_touch if isinstance(held_may_touch, frozenset) else frozenset(
-            held_may_touch
-        )
+        ignored, touch = _frozen(ignore), _frozen(held_may_touch)
         held_ignored = self._held is not None and self._held.object_id in ignored
         objects = self._gmodel.geometryObjects
-        ids = list(self._obstacle_geom)
-        gids = list(self._obstacle_geom.values())
+        ids = self._obstacle_ids
+        gids = [self._obstacle_geom[oid] for oid in ids]
         centres = np.array([objects[g].placement.translation for g in gids])
-        radii = np.array([self._obstacle_radius[g] for g in gids])
         # Bounding spheres first: only the pairs whose spheres meet reach coal.
         placed = [local * rel for _, rel, _, _ in parts]
         part_centres = np.array([p.act(c) for p, (_, _, c, _) in zip(placed, parts, strict=True)])
         part_radii = np.array([r for _, _, _, r in parts])
         gap = np.linalg.norm(part_centres[:, None, :] - centres[None, :, :], axis=2)
-        near = gap <= part_radii[:, None] + radii[None, :]
+        near = gap <= part_radii[:, None] + self._obstacle_radii[None, :]
         hits: set[str] = set()
         request, result = coal.CollisionRequest(), coal.CollisionResult()
         for k in np.flatnonzero(near.any(axis=0)):
@@ -233,10 +233,6 @@ class CollisionWorld:
         if self._hand_key == key:
             return self._hand
         robot = self._robot
-        tool = robot.model.frames[robot.tool_frame_id]
-        hand_joints = {int(tool.parentJoint)} | {
-            int(robot.model.getJointId(j)) for j in robot.facts.finger_joints
-        }
         fq = self._full_q(robot.home)
         pin.forwardKinematics(robot.model, self._data, fq)
         pin.updateFramePlacement(robot.model, self._data, robot.tool_frame_id)
@@ -245,14 +241,12 @@ class CollisionWorld:
         self._hand_held_part = -1
         obstacles = set(self._obstacle_geom.values())
         for gid, go in enumerate(self._gmodel.geometryObjects):
-            if gid in obstacles or int(go.parentJoint) not in hand_joints:
+            if gid in obstacles or int(go.parentJoint) not in self._hand_joints:
                 continue
             rel = tool_inv * self._data.oMi[int(go.parentJoint)] * go.placement
-            go.geometry.computeLocalAABB()
-            centre = np.array(go.geometry.aabb_center, dtype=np.float64)
             if gid == self._held_geom:
                 self._hand_held_part = len(parts)
-            parts.append((go.geometry, rel, centre, float(go.geometry.aabb_radius)))
+            parts.append((go.geometry, rel, *_sphere(go.geometry)))
         self._hand, self._hand_key = parts, key
         return parts
 
@@ -332,6 +326,7 @@ class CollisionWorld:
         hand_joints = {int(tool.parentJoint)} | {
             int(robot.model.getJointId(j)) for j in robot.facts.finger_joints
         }
+        self._hand_joints = hand_joints
         self._held_geom = -1
         held = self._held
         if held is not None:
@@ -373,7 +368,6 @@ class CollisionWorld:
         # answer depends on its starting guess), so the quick check never turns down
         # what the full one lets through.
         self._slack_shape: dict[int, coal.CollisionGeometry] = {}
-        self._hand_key = None  # the hand's shapes are made again for this model
         slack = self._margin - HAND_CHECK_SLACK
         for oid, pose, geometry, is_surface in obstacles:
             gid = gm.addGeometryObject(
@@ -392,12 +386,11 @@ class CollisionWorld:
 
         self._gmodel = gm
         self._gdata = gm.createData()
-        self._obstacle_radius = {
-            gid: _bound(gm.geometryObjects[gid].geometry) for gid in self._obstacle_geom.values()
-        }
-        self._hand = []
-        self._hand_held_part = -1
-        self._hand_key = None
+        self._obstacle_ids = list(self._obstacle_geom)
+        spheres = [_sphere(gm.geometryObjects[self._obstacle_geom[o]].geometry)
+                   for o in self._obstacle_ids]
+        self._obstacle_radii = np.array([float(np.linalg.norm(c)) + r for c, r in spheres])
+        self._hand_key = None  # the hand's shapes are made again for this model
         self._pair_label: list[str] = labels
         self._pair_is_held = [
             self._held_geom >= 0 and self._held_geom in (p.first, p.second)
@@ -415,10 +408,7 @@ class CollisionWorld:
         self._finger = self._finger_for(held)
 
     def _set_filters(self, ignore: Collection[str], held_may_touch: Collection[str]) -> None:
-        wanted = (
-            ignore if isinstance(ignore, frozenset) else frozenset(ignore),
-            held_may_touch if isinstance(held_may_touch, frozenset) else frozenset(held_may_touch),
-        )
+        wanted = (_frozen(ignore), _frozen(held_may_touch))
         if wanted == self._filters:
             return
         (old_ignore, old_touch), (new_ignore, new_touch) = self._filters, wanted

@@ -309,6 +309,7 @@ def bind_place(
         ),
         None,
     )
+
     def attempt(placement: Pose, tool: pin.SE3, order: int) -> PlaceConfigs | Blockage | None:
         """The configurations if free, else what the candidate hits; None: no IK."""
         released.set_object_pose(obj_id, placement)
@@ -326,6 +327,14 @@ def bind_place(
         hits = _place_hits(holding, released, obj_id, surface_id, configs)
         return blockage(hits, object_ids, {obj_id}, order)
 
+    def hand_blocked(tool: pin.SE3) -> bool:
+        # As `release_free` sees it; `released` ignores the object being set down, so
+        # where that object stands does not matter here.
+        return bool(
+            holding.tool_collisions(tool, held_may_touch=(surface_id,))
+            or released.tool_collisions(tool, ignore=(obj_id,))
+        )
+
     # Yaws turned down by the hand check, in order: if no spot is found they go
     # through IK after all, so the failure names what it would have named without the
     # check (and says "no IK" where there is none).
@@ -339,13 +348,9 @@ def bind_place(
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
             tool = pose_to_se3(placement) * tool_in_object
-            if opts.hand_check_first:
-                released.set_object_pose(obj_id, placement)
-                if holding.tool_collisions(
-                    tool, held_may_touch=(surface_id,)
-                ) or released.tool_collisions(tool, ignore=(obj_id,)):
-                    skipped.append((placement, tool, order))
-                    continue
+            if opts.hand_check_first and hand_blocked(tool):
+                skipped.append((placement, tool, order))
+                continue
             outcome = attempt(placement, tool, order)
             if outcome is None:
                 failures += 1
