@@ -9,7 +9,8 @@ import numpy as np
 
 from proto.messages import Action, ActionGeometry, Failure
 from services.geometry.ik import LOCAL_OPTIONS, IkOptions, IkSolver
-from services.geometry.robot import RobotModel
+from services.geometry.robot import FloatArray, RobotModel
+from services.motion_planner.timing import segment_duration
 
 Reason = Literal["obstructed", "unreachable", "no_placement", "no_path", "not_held"]
 
@@ -74,6 +75,17 @@ class ReasonerOptions:
     # Spots farther than this (m) from the base are tried last (with the fan on): at
     # 0.87 m a third of the Panda's side-grasp yaws have IK, at 0.93 m 3 in 120.
     comfortable_reach: float = 0.8
+    # A valid grasp (or set-down yaw) whose configuration the arm needs longer than
+    # this (s, a straight rest-to-rest move at the rated limits from where it will be)
+    # to reach is kept while up to `move_alternatives` more yaws are tried, and the
+    # quickest is taken. The first valid one in sampling order often sat on another
+    # branch of the arm: traced on non_monotonic/8_cylinders (Panda, h=8, seed 0),
+    # approaches turned the fifth joint 4.7 rad or the first 4.1 rad, 2.2-2.3 s each.
+    # Just above what a first move out from home to the table costs (1.0-1.2 s on
+    # clutter_table/15/problem_0 and non_monotonic/8_cylinders), so such a move is
+    # taken as found, and its hint not looked at again on every check.
+    quick_move_s: float = 1.25
+    move_alternatives: int = 6
 
 
 @dataclass
@@ -100,6 +112,14 @@ class BindContext:
     corridor_to: tuple[float, float] | None = None  # where the goal's object stands
     grasps_from_above: tuple[tuple[float, float], ...] = ()  # as the request asks
     highest_grasps_first: bool = False  # a pick bound again for a set-down out of reach
+    # The first action of the check: the one the executive runs next, from where the
+    # arm is now (ReasonerOptions.quick_move_s).
+    next_to_run: bool = False
+
+    def move_time(self, start: FloatArray, goal: FloatArray) -> float:
+        """Seconds of a straight rest-to-rest move start -> goal at the rated limits: what
+        a configuration costs the robot to reach, at least."""
+        return segment_duration(start, goal, self.robot.max_velocity, self.robot.max_acceleration)
 
     def fail(
         self,

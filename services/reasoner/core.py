@@ -136,6 +136,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             corridor_to=_goal_xy(world),
             grasps_from_above=options.grasps_from_above if request.grasps_from_above else (),
             highest_grasps_first=index in raised,
+            next_to_run=index == 0,
         )
         result = _bind(ctx, world, action, ik)
         if isinstance(result, Failure):

@@ -153,7 +153,6 @@ def _from_hint(
         )
         holding = predicted.collision_world(HeldObject(object_id=obj.id, grasp=hint.grasp))
         if _pick_valid(free, holding, obj.id, _support_ids(ctx, predicted), configs):
-            ctx.counters.cache_hits += 1
             return hint.model_copy(deep=True)
     return None
 
@@ -162,7 +161,8 @@ def bind_pick(
     ctx: BindContext, predicted: PredictedWorld, obj_id: str
 ) -> tuple[ActionGeometry | Failure, PickConfigs | None]:
     """The first side grasp (in sampling order) whose grasp, approach and lift are all
-    collision-free; else a failure naming what blocks the least blocked one."""
+    collision-free, or a quicker one to reach among the next few when it is slow;
+    else a failure naming what blocks the least blocked one."""
     obj = predicted.object(obj_id)
     if obj is None:  # checked by the caller; kept for the type checker
         raise ValueError(f"actions[{ctx.index}].args[0]: unknown object {obj_id!r}")
@@ -178,11 +178,22 @@ def bind_pick(
     free = predicted.collision_world(None)
     support = _support_ids(ctx, predicted)
     hinted = _from_hint(ctx, predicted, obj, free)
+    # The quickest valid grasp so far to reach (ReasonerOptions.quick_move_s), and how
+    # many more yaws may be tried for a quicker one.
+    chosen: tuple[float, PickConfigs] | None = None
+    cached: PickConfigs | None = None
     if hinted is not None:
-        return hinted, PickConfigs(
+        cached = PickConfigs(
             pre_q=np.asarray(hinted.pre_q), q=np.asarray(hinted.q),
             post_q=np.asarray(hinted.post_q), grasp=pose_to_se3(hinted.grasp),
         )
+        cost = ctx.move_time(predicted.q, cached.pre_q)
+        if not ctx.next_to_run or cost <= ctx.options.quick_move_s:
+            ctx.counters.cache_hits += 1
+            return hinted, cached
+        # A hint was bound from wherever the arm was predicted to be then; the action
+        # about to run starts from where the arm is, and may have a quicker grasp.
+        chosen = (cost, cached)
 
     object_frame = pose_to_se3(obj.pose)
     standoffs = grasps.standoffs_for(object_frame.rotation)
@@ -212,8 +223,19 @@ def bind_pick(
     upright = standoffs == (0.0,)
     above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
 
+    def turn(yaw: float) -> float:
+        # How far the hand turns from where it points now to approach from `yaw`.
+        approach = object_frame.rotation @ np.array([-np.cos(yaw), -np.sin(yaw), 0.0])
+        return -float(approach[:2] @ heading)
+
     def sweep() -> Iterator[tuple[float, float, float, float]]:
-        yield from level
+        for i, candidate in enumerate(level):
+            if chosen is not None:
+                # Looking for a quicker grasp than the one in hand: the hand turning
+                # least first.
+                yield from sorted(level[i:], key=lambda c: turn(c[3]))
+                return
+            yield candidate
         yield from above
         if solved == 0 and upright:
             # At the edge of the reach (non_monotonic/8_cylinders' slots are 0.93 m out)
@@ -226,11 +248,18 @@ def bind_pick(
                 for third in (1.0, 2.0):
                     yield (max(heights), 0.0, 0.0, float(yaw + third * step / 3.0))
 
+    alternatives = opts.move_alternatives
+    tool_z = ctx.ik.tool_pose(predicted.q).rotation[:2, 2]
+    heading = tool_z / max(float(np.linalg.norm(tool_z)), 1e-9)
     for order, (height, standoff, pitch, yaw) in enumerate(sweep()):
         # The next height is tried only while no grasp at the one before had any IK
         # solution (higher after lower, or lower after higher when the highest come first).
         if order < len(level) and height != heights[0] and solved > 0:
             continue
+        if chosen is not None:
+            if order >= len(level) or alternatives <= 0:
+                break
+            alternatives -= 1
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
@@ -253,7 +282,12 @@ def bind_pick(
             # leaves the carry to find the way out, and a search often cannot: taken
             # only if every valid grasp is like that.
             if _liftable(ctx, predicted, holding, obj, configs):
-                return _geometry(ctx, obj, configs), configs
+                cost = ctx.move_time(predicted.q, configs.pre_q)
+                if chosen is None or cost < chosen[0]:
+                    chosen = (cost, configs)
+                if cost <= opts.quick_move_s:
+                    break
+                continue
             if stuck is None:
                 stuck = configs
             continue
@@ -264,6 +298,11 @@ def bind_pick(
         if better(candidate, best):
             best = candidate
 
+    if chosen is not None:
+        if hinted is not None and chosen[1] is cached:
+            ctx.counters.cache_hits += 1
+            return hinted, cached
+        return _geometry(ctx, obj, chosen[1]), chosen[1]
     if stuck is not None:
         return _geometry(ctx, obj, stuck), stuck
     if best is None:

@@ -231,7 +231,6 @@ def _from_hint(
             placement=hint.placement,
         )
         if _place_valid(holding, released, obj.id, surface_id, configs):
-            ctx.counters.cache_hits += 1
             return hint.model_copy(deep=True)
     return None
 
@@ -240,7 +239,8 @@ def bind_place(
     ctx: BindContext, predicted: PredictedWorld, obj_id: str, support: Support
 ) -> tuple[ActionGeometry | Failure, PlaceConfigs | None]:
     """The first spot (best first) and yaw whose above-spot, release and back-off
-    configurations are collision-free; else a failure naming what blocked the least
+    configurations are collision-free (among that spot's next few yaws, a quicker one
+    to reach when it is slow); else a failure naming what blocked the least
     blocked candidate."""
     obj = predicted.object(obj_id)
     if obj is None:
@@ -255,11 +255,22 @@ def bind_place(
     holding = predicted.collision_world(held)
     released = predicted.collision_world(None)
     hinted = _from_hint(ctx, predicted, obj, held, holding, released, surface_id)
+    # The quickest valid set-down so far to reach from where the carry starts
+    # (ReasonerOptions.quick_move_s); a spot's yaws are compared, not spots.
+    chosen: tuple[float, PlaceConfigs] | None = None
+    cached: PlaceConfigs | None = None
     if hinted is not None and hinted.placement is not None:
-        return hinted, PlaceConfigs(
+        cached = PlaceConfigs(
             pre_q=np.asarray(hinted.pre_q), q=np.asarray(hinted.q),
             post_q=np.asarray(hinted.post_q), placement=hinted.placement,
         )
+        cost = ctx.move_time(predicted.q, cached.pre_q)
+        if not ctx.next_to_run or cost <= ctx.options.quick_move_s:
+            ctx.counters.cache_hits += 1
+            return hinted, cached
+        # Bound from where the arm was predicted to be then (see bind_pick); the hint's
+        # spot comes first below, so it is compared with that spot's other yaws.
+        chosen = (cost, cached)
 
     shape = obj.geometry
     others = predicted.others(obj_id)
@@ -344,6 +355,7 @@ def bind_place(
         yaws = _ordered_yaws(ctx, spot, tool_in_object)
         if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
             yaws.insert(0, kept[1])
+        alternatives = opts.move_alternatives
         for yaw in yaws:
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
@@ -351,6 +363,10 @@ def bind_place(
             if opts.hand_check_first and hand_blocked(tool):
                 skipped.append((placement, tool, order))
                 continue
+            if chosen is not None:
+                if alternatives <= 0:
+                    break
+                alternatives -= 1
             outcome = attempt(placement, tool, order)
             if outcome is None:
                 failures += 1
@@ -361,9 +377,19 @@ def bind_place(
                     break
                 continue
             if isinstance(outcome, PlaceConfigs):
-                return _geometry(ctx, obj, held, outcome), outcome
+                cost = ctx.move_time(predicted.q, outcome.pre_q)
+                if chosen is None or cost < chosen[0]:
+                    chosen = (cost, outcome)
+                if cost <= opts.quick_move_s:
+                    break
+                continue
             if better(outcome, best):
                 best = outcome
+        if chosen is not None:
+            if hinted is not None and chosen[1] is cached:
+                ctx.counters.cache_hits += 1
+                return hinted, cached
+            return _geometry(ctx, obj, held, chosen[1]), chosen[1]
     for placement, tool, order in skipped:
         outcome = attempt(placement, tool, order)
         if isinstance(outcome, PlaceConfigs):  # a contact within the check's slack

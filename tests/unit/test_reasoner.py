@@ -16,6 +16,8 @@ from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3, se3_to_pose
+from services.motion_planner.timing import segment_duration
+from services.reasoner.context import ReasonerOptions
 from services.reasoner.core import check
 
 CLUTTER = "clutter_table/15/problem_0"
@@ -457,8 +459,6 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
 def test_an_object_is_set_down_near_where_it_was_picked_but_out_of_its_old_spot(
     robot: RobotModel, clutter: Scene
 ) -> None:
-    from services.reasoner.context import ReasonerOptions
-
     scene = without(clutter, {o.id for o in clutter.objects} - {"object_0", "object_11"})
     src = scene.object("object_11").pose.xyz
     opts = ReasonerOptions()
@@ -495,8 +495,6 @@ def _picks_obstructed_from(xy: tuple[float, ...], scene: Scene, placed: str, rad
 def test_an_object_moved_out_of_the_way_is_not_set_down_in_front_of_others(
     robot: RobotModel, clutter: Scene, obj: str
 ) -> None:
-    from services.reasoner.context import ReasonerOptions
-
     def placed(opts: ReasonerOptions, seed: int) -> tuple[float, ...]:
         reply = check(
             CheckRequest(
@@ -522,8 +520,6 @@ def test_an_object_moved_out_of_the_way_is_not_set_down_in_front_of_others(
 def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
     """An option beyond the paper's level grasps: with approaches pitched down 35
     degrees as well, a target boxed in at the level is reached from above the side."""
-    from services.reasoner.context import ReasonerOptions
-
     scene = load_scene("clutter_table/20/problem_6")
     pick = act("pick", "object_0")
     level = check(CheckRequest(state=home_state(scene, robot), actions=[pick], seed=0))
@@ -539,8 +535,6 @@ def test_pitched_side_grasps_reach_over_the_clutter(robot: RobotModel) -> None:
 def test_grasps_from_above_are_asked_for_and_come_after_the_level_ones() -> None:
     """clutter_table/35/problem_0, UR5: every level side grasp of object_0 touches a
     neighbour; asked for, a grasp from above (steep, on the upper end) is free."""
-    from services.reasoner.context import ReasonerOptions
-
     scene = load_scene("clutter_table/35/problem_0")
     scene = scene.model_copy(update={"robot": scene.robot.model_copy(update={"name": "ur5"})})
     ur5 = load_robot("ur5")
@@ -630,13 +624,14 @@ def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik
     # others, where most yaws of the best-ranked spots put a finger into a neighbour.
     from pathlib import Path
 
-    from services.reasoner.context import ReasonerOptions
-
     data = Path(__file__).parent / "data" / "crowded_set_down.json"
     request = CheckRequest.model_validate_json(data.read_text())
     assert str(request.actions[-1]) == "place(object_39, table)"
-    quick = check(request)
-    slow = check(request, replace(ReasonerOptions(), hand_check_first=False))
+    # The cached first action is not looked at again for a quicker grasp: this test is
+    # about the set-down at the end.
+    kept = replace(ReasonerOptions(), quick_move_s=math.inf)
+    quick = check(request, kept)
+    slow = check(request, replace(kept, hand_check_first=False))
     for reply in (quick, slow):
         assert reply.failure is None and len(reply.geometry) == 6
         assert reply.cache_hits == 5
@@ -644,3 +639,53 @@ def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik
     assert spot_quick is not None and spot_slow is not None
     assert spot_quick.xyz == pytest.approx(spot_slow.xyz)  # the same spot...
     assert quick.ik_calls < slow.ik_calls / 3  # ...for a fraction of the IK (455 vs 1736)
+
+
+def _move_time(robot: RobotModel, a: list[float], b: list[float]) -> float:
+    return segment_duration(a, b, robot.max_velocity, robot.max_acceleration)
+
+
+def _far_start(robot: RobotModel, clutter: Scene) -> tuple[ActionGeometry, list[float]]:
+    """A pick of object_11 bound from home, and an arm configuration from which it is
+    slow to reach: the approach of another valid grasp of the same object."""
+    first_valid = replace(ReasonerOptions(), move_alternatives=0)
+    bound = [
+        check(CheckRequest(state=home_state(clutter, robot), actions=[act("pick", "object_11")],
+                           seed=seed), first_valid).geometry[0]
+        for seed in range(12)
+    ]
+    hint = bound[1]
+    far = max(bound, key=lambda g: _move_time(robot, g.pre_q, hint.pre_q))
+    assert _move_time(robot, far.pre_q, hint.pre_q) > ReasonerOptions().quick_move_s
+    return hint, far.pre_q
+
+
+def test_the_next_action_s_hint_gives_way_to_a_grasp_the_arm_reaches_sooner(
+    robot: RobotModel, clutter: Scene
+) -> None:
+    hint, start = _far_start(robot, clutter)
+    state = WorldState(scene=clutter, q=start)
+    request = CheckRequest(state=state, actions=[act("pick", "object_11")], seed=3, hints=[hint])
+    rebound = check(request)
+    assert rebound.failure is None and rebound.cache_hits == 0
+    quick = rebound.geometry[0]
+    assert _move_time(robot, start, quick.pre_q) <= ReasonerOptions().quick_move_s
+    assert _move_time(robot, start, quick.pre_q) < _move_time(robot, start, hint.pre_q)
+    assert_pick_geometry(robot, clutter, quick)
+    # Told that no move is slow, the reasoner keeps the hint as the IK cache does.
+    kept = check(request, replace(ReasonerOptions(), quick_move_s=math.inf))
+    assert kept.cache_hits == 1 and kept.geometry[0] == hint and kept.ik_calls == 0
+
+
+def test_a_slow_first_grasp_is_weighed_against_the_next_ones_the_hand_turns_least_to(
+    robot: RobotModel, clutter: Scene
+) -> None:
+    _, start = _far_start(robot, clutter)
+    state = WorldState(scene=clutter, q=start)
+    request = CheckRequest(state=state, actions=[act("pick", "object_11")], seed=0)
+    first = check(request, replace(ReasonerOptions(), move_alternatives=0)).geometry[0]
+    quickest = check(request).geometry[0]
+    slow = _move_time(robot, start, first.pre_q)
+    assert slow > ReasonerOptions().quick_move_s  # seed 0 samples a slow one first (1.65 s)
+    assert _move_time(robot, start, quickest.pre_q) < slow / 2  # 0.16 s
+    assert_pick_geometry(robot, clutter, quickest)
