@@ -75,15 +75,19 @@ class ReasonerOptions:
     # Spots farther than this (m) from the base are tried last (with the fan on): at
     # 0.87 m a third of the Panda's side-grasp yaws have IK, at 0.93 m 3 in 120.
     comfortable_reach: float = 0.8
-    # A valid grasp (or set-down yaw) whose configuration the arm needs longer than
-    # this (s, a straight rest-to-rest move at the rated limits from where it will be)
-    # to reach is kept while up to `move_alternatives` more yaws are tried, and the
-    # quickest is taken. The first valid one in sampling order often sat on another
-    # branch of the arm: traced on non_monotonic/8_cylinders (Panda, h=8, seed 0),
-    # approaches turned the fifth joint 4.7 rad or the first 4.1 rad, 2.2-2.3 s each.
-    # Just above what a first move out from home to the table costs (1.0-1.2 s on
-    # clutter_table/15/problem_0 and non_monotonic/8_cylinders), so such a move is
-    # taken as found, and its hint not looked at again on every check.
+    # For the action about to run (the first of a check): a valid grasp or set-down
+    # yaw, found or cached, that the arm needs longer than this to reach (s, a
+    # straight rest-to-rest move at the rated limits from where it is) is weighed
+    # against up to `move_alternatives` more yaws, solved locally from there, the hand
+    # turning least first; the quickest is taken. The first valid one in sampling
+    # order, or one cached from where the arm was predicted to be, often sat on
+    # another branch of the arm: traced on non_monotonic/8_cylinders (Panda, h=8,
+    # seed 0), approaches turned the fifth joint 4.7 rad or the first 4.1 rad,
+    # 2.2-2.3 s each. Just above what a first move out from home costs (1.0-1.2 s on
+    # clutter_table/15/problem_0 and non_monotonic/8_cylinders). Later actions keep
+    # the first valid one: their start is a prediction, and weighing theirs too (with
+    # full IK) cost more planning than it saved robot time (README, "The quickest
+    # grasp").
     quick_move_s: float = 1.25
     move_alternatives: int = 6
 

@@ -256,15 +256,18 @@ def bind_pick(
         # solution (higher after lower, or lower after higher when the highest come first).
         if order < len(level) and height != heights[0] and solved > 0:
             continue
+        ik_options = opts.ik
         if chosen is not None:
-            if order >= len(level) or alternatives <= 0:
+            if order >= len(level) or alternatives <= 0 or not ctx.next_to_run:
                 break
             alternatives -= 1
+            # A quicker grasp is one near where the arm is: a local solve from there.
+            ik_options = opts.local_ik
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
         # a colliding solution is kept to say what is in the way.
-        q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, grasp_free, opts.ik)
+        q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, grasp_free, ik_options)
         at = q if q is not None else rejected
         if at is None:
             continue

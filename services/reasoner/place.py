@@ -12,6 +12,7 @@ from proto.messages import ActionGeometry, Failure, HeldObject
 from proto.scene import Box, Cylinder, MovableObject, Pose
 from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
+from services.geometry.ik import IkOptions
 from services.geometry.robot import FloatArray, as_arm_q
 from services.geometry.segments import DEFAULT_CHECK_STEP as STEP
 from services.geometry.segments import segment_collisions, segment_is_valid
@@ -321,10 +322,12 @@ def bind_place(
         None,
     )
 
-    def attempt(placement: Pose, tool: pin.SE3, order: int) -> PlaceConfigs | Blockage | None:
+    def attempt(
+        placement: Pose, tool: pin.SE3, order: int, ik_options: IkOptions = opts.ik
+    ) -> PlaceConfigs | Blockage | None:
         """The configurations if free, else what the candidate hits; None: no IK."""
         released.set_object_pose(obj_id, placement)
-        q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, release_free, opts.ik)
+        q, rejected = ctx.ik.solve_filtered(tool, predicted.q, ctx.rng, release_free, ik_options)
         at = q if q is not None else rejected
         if at is None:
             return None
@@ -363,11 +366,13 @@ def bind_place(
             if opts.hand_check_first and hand_blocked(tool):
                 skipped.append((placement, tool, order))
                 continue
+            ik_options = opts.ik
             if chosen is not None:
-                if alternatives <= 0:
+                if alternatives <= 0 or not ctx.next_to_run:
                     break
                 alternatives -= 1
-            outcome = attempt(placement, tool, order)
+                ik_options = opts.local_ik  # near where the arm is (see bind_pick)
+            outcome = attempt(placement, tool, order, ik_options)
             if outcome is None:
                 failures += 1
                 # A slot is the only spot there is: every yaw is tried (at the edge of
