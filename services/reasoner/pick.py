@@ -258,7 +258,7 @@ def bind_pick(
             continue
         ik_options = opts.ik
         if chosen is not None:
-            if order >= len(level) or alternatives <= 0 or not ctx.next_to_run:
+            if order >= len(level) or alternatives <= 0:
                 break
             alternatives -= 1
             # A quicker grasp is one near where the arm is: a local solve from there.
@@ -288,7 +288,7 @@ def bind_pick(
                 cost = ctx.move_time(predicted.q, configs.pre_q)
                 if chosen is None or cost < chosen[0]:
                     chosen = (cost, configs)
-                if cost <= opts.quick_move_s:
+                if cost <= opts.quick_move_s or not ctx.next_to_run:
                     break
                 continue
             if stuck is None:

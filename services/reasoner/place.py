@@ -368,7 +368,7 @@ def bind_place(
                 continue
             ik_options = opts.ik
             if chosen is not None:
-                if alternatives <= 0 or not ctx.next_to_run:
+                if alternatives <= 0:
                     break
                 alternatives -= 1
                 ik_options = opts.local_ik  # near where the arm is (see bind_pick)
@@ -385,7 +385,7 @@ def bind_place(
                 cost = ctx.move_time(predicted.q, outcome.pre_q)
                 if chosen is None or cost < chosen[0]:
                     chosen = (cost, outcome)
-                if cost <= opts.quick_move_s:
+                if cost <= opts.quick_move_s or not ctx.next_to_run:
                     break
                 continue
             if better(outcome, best):
