@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Generic, Literal, Protocol, TypeVar
 
 import numpy as np
 
@@ -120,11 +121,6 @@ class BindContext:
     # arm is now (ReasonerOptions.quick_move_s).
     next_to_run: bool = False
 
-    def move_time(self, start: FloatArray, goal: FloatArray) -> float:
-        """Seconds of a straight rest-to-rest move start -> goal at the rated limits: what
-        a configuration costs the robot to reach, at least."""
-        return segment_duration(start, goal, self.robot.max_velocity, self.robot.max_acceleration)
-
     def fail(
         self,
         reason: Reason,
@@ -140,3 +136,68 @@ class BindContext:
             target=target,
             message=message,
         )
+
+
+class _Reached(Protocol):
+    @property
+    def pre_q(self) -> FloatArray: ...
+
+
+C = TypeVar("C", bound=_Reached)
+
+
+class Quickest(Generic[C]):
+    """The quickest valid binding so far of one action, by the time the arm needs to
+    reach its first configuration from `start` (ReasonerOptions.quick_move_s), and how
+    many more candidates may be tried for a quicker one."""
+
+    def __init__(self, ctx: BindContext, start: FloatArray) -> None:
+        self._ctx, self._start = ctx, start
+        self._left = ctx.options.move_alternatives
+        self.best: C | None = None
+        self._cost = math.inf
+        self._cached: C | None = None
+
+    def _time(self, configs: C) -> float:
+        robot = self._ctx.robot
+        return segment_duration(self._start, configs.pre_q, robot.max_velocity,
+                                robot.max_acceleration)
+
+    def _enough(self, cost: float) -> bool:
+        return not self._ctx.next_to_run or cost <= self._ctx.options.quick_move_s
+
+    def keeps_hint(self, cached: C) -> bool:
+        """True when a cached binding is taken as it is; else it is the one to beat. A
+        hint was bound from wherever the arm was predicted to be then; the action about
+        to run starts from where the arm is, and may have a quicker binding."""
+        cost = self._time(cached)
+        if self._enough(cost):
+            self._ctx.counters.cache_hits += 1
+            return True
+        self.best, self._cost, self._cached = cached, cost, cached
+        return False
+
+    def ik_options(self) -> IkOptions | None:
+        """How to solve the next candidate: in full while nothing is found; locally from
+        where the arm is while looking for a quicker one (a quicker binding is near
+        there); None once the alternatives are spent."""
+        if self.best is None:
+            return self._ctx.options.ik
+        if self._left <= 0:
+            return None
+        self._left -= 1
+        return self._ctx.options.local_ik
+
+    def offer(self, configs: C) -> bool:
+        """Keeps `configs` if quicker than the best so far; True when the search is over."""
+        cost = self._time(configs)
+        if cost < self._cost:
+            self.best, self._cost = configs, cost
+        return self._enough(cost)
+
+    def best_is_hint(self) -> bool:
+        """True when the best is the hint (counted as a cache hit: it is taken)."""
+        if self.best is None or self.best is not self._cached:
+            return False
+        self._ctx.counters.cache_hits += 1
+        return True

@@ -29,7 +29,7 @@ from services.geometry.transforms import (
     se3_to_pose,
 )
 from services.reasoner.blockage import Blockage, better, blockage
-from services.reasoner.context import BindContext
+from services.reasoner.context import BindContext, Quickest
 from services.reasoner.predicted import PredictedWorld
 
 
@@ -178,22 +178,14 @@ def bind_pick(
     free = predicted.collision_world(None)
     support = _support_ids(ctx, predicted)
     hinted = _from_hint(ctx, predicted, obj, free)
-    # The quickest valid grasp so far to reach (ReasonerOptions.quick_move_s), and how
-    # many more yaws may be tried for a quicker one.
-    chosen: tuple[float, PickConfigs] | None = None
-    cached: PickConfigs | None = None
+    quickest: Quickest[PickConfigs] = Quickest(ctx, predicted.q)
     if hinted is not None:
         cached = PickConfigs(
             pre_q=np.asarray(hinted.pre_q), q=np.asarray(hinted.q),
             post_q=np.asarray(hinted.post_q), grasp=pose_to_se3(hinted.grasp),
         )
-        cost = ctx.move_time(predicted.q, cached.pre_q)
-        if not ctx.next_to_run or cost <= ctx.options.quick_move_s:
-            ctx.counters.cache_hits += 1
+        if quickest.keeps_hint(cached):
             return hinted, cached
-        # A hint was bound from wherever the arm was predicted to be then; the action
-        # about to run starts from where the arm is, and may have a quicker grasp.
-        chosen = (cost, cached)
 
     object_frame = pose_to_se3(obj.pose)
     standoffs = grasps.standoffs_for(object_frame.rotation)
@@ -223,17 +215,24 @@ def bind_pick(
     upright = standoffs == (0.0,)
     above = [(h, 0.0, p, yaw) for p, h in ctx.grasps_from_above for yaw in yaws] if upright else []
 
-    def turn(yaw: float) -> float:
-        # How far the hand turns from where it points now to approach from `yaw`.
-        approach = object_frame.rotation @ np.array([-np.cos(yaw), -np.sin(yaw), 0.0])
-        return -float(approach[:2] @ heading)
+    def least_turn_first(
+        rest: list[tuple[float, float, float, float]],
+    ) -> list[tuple[float, float, float, float]]:
+        # Looking for a quicker grasp than the one in hand: the hand turning least from
+        # where it points now first.
+        tool_z = ctx.ik.tool_pose(predicted.q).rotation[:2, 2]
+        heading = tool_z / max(float(np.linalg.norm(tool_z)), 1e-9)
+
+        def turn(c: tuple[float, float, float, float]) -> float:
+            approach = object_frame.rotation @ np.array([-np.cos(c[3]), -np.sin(c[3]), 0.0])
+            return -float(approach[:2] @ heading)
+
+        return sorted(rest, key=turn)
 
     def sweep() -> Iterator[tuple[float, float, float, float]]:
         for i, candidate in enumerate(level):
-            if chosen is not None:
-                # Looking for a quicker grasp than the one in hand: the hand turning
-                # least first.
-                yield from sorted(level[i:], key=lambda c: turn(c[3]))
+            if quickest.best is not None:
+                yield from least_turn_first(level[i:])
                 return
             yield candidate
         yield from above
@@ -248,21 +247,16 @@ def bind_pick(
                 for third in (1.0, 2.0):
                     yield (max(heights), 0.0, 0.0, float(yaw + third * step / 3.0))
 
-    alternatives = opts.move_alternatives
-    tool_z = ctx.ik.tool_pose(predicted.q).rotation[:2, 2]
-    heading = tool_z / max(float(np.linalg.norm(tool_z)), 1e-9)
     for order, (height, standoff, pitch, yaw) in enumerate(sweep()):
         # The next height is tried only while no grasp at the one before had any IK
         # solution (higher after lower, or lower after higher when the highest come first).
         if order < len(level) and height != heights[0] and solved > 0:
             continue
-        ik_options = opts.ik
-        if chosen is not None:
-            if order >= len(level) or alternatives <= 0:
-                break
-            alternatives -= 1
-            # A quicker grasp is one near where the arm is: a local solve from there.
-            ik_options = opts.local_ik
+        if quickest.best is not None and order >= len(level):
+            break
+        ik_options = quickest.ik_options()
+        if ik_options is None:
+            break
         tool_in_object = grasps.tool_in_object(shape, yaw, height, standoff, pitch)
         tool = object_frame * tool_in_object
         # Restarts also hunt for a collision-free arm posture (the arm is redundant);
@@ -285,10 +279,7 @@ def bind_pick(
             # leaves the carry to find the way out, and a search often cannot: taken
             # only if every valid grasp is like that.
             if _liftable(ctx, predicted, holding, obj, configs):
-                cost = ctx.move_time(predicted.q, configs.pre_q)
-                if chosen is None or cost < chosen[0]:
-                    chosen = (cost, configs)
-                if cost <= opts.quick_move_s or not ctx.next_to_run:
+                if quickest.offer(configs):
                     break
                 continue
             if stuck is None:
@@ -301,11 +292,10 @@ def bind_pick(
         if better(candidate, best):
             best = candidate
 
-    if chosen is not None:
-        if hinted is not None and chosen[1] is cached:
-            ctx.counters.cache_hits += 1
-            return hinted, cached
-        return _geometry(ctx, obj, chosen[1]), chosen[1]
+    if quickest.best is not None:
+        if hinted is not None and quickest.best_is_hint():
+            return hinted, quickest.best
+        return _geometry(ctx, obj, quickest.best), quickest.best
     if stuck is not None:
         return _geometry(ctx, obj, stuck), stuck
     if best is None:

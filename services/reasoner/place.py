@@ -18,7 +18,7 @@ from services.geometry.segments import DEFAULT_CHECK_STEP as STEP
 from services.geometry.segments import segment_collisions, segment_is_valid
 from services.geometry.transforms import pose_to_se3, rotation_distance
 from services.reasoner.blockage import Blockage, better, blockage
-from services.reasoner.context import BindContext
+from services.reasoner.context import BindContext, Quickest
 from services.reasoner.predicted import PredictedWorld, Support
 
 # A placed object is set down this far above the surface, as the scenario files do.
@@ -256,22 +256,17 @@ def bind_place(
     holding = predicted.collision_world(held)
     released = predicted.collision_world(None)
     hinted = _from_hint(ctx, predicted, obj, held, holding, released, surface_id)
-    # The quickest valid set-down so far to reach from where the carry starts
-    # (ReasonerOptions.quick_move_s); a spot's yaws are compared, not spots.
-    chosen: tuple[float, PlaceConfigs] | None = None
-    cached: PlaceConfigs | None = None
+    # From where the carry starts; a spot's yaws are compared, not spots (the first
+    # spot with a valid yaw is taken). A hint too slow to keep names the first spot
+    # below, so it is compared with that spot's other yaws.
+    quickest: Quickest[PlaceConfigs] = Quickest(ctx, predicted.q)
     if hinted is not None and hinted.placement is not None:
         cached = PlaceConfigs(
             pre_q=np.asarray(hinted.pre_q), q=np.asarray(hinted.q),
             post_q=np.asarray(hinted.post_q), placement=hinted.placement,
         )
-        cost = ctx.move_time(predicted.q, cached.pre_q)
-        if not ctx.next_to_run or cost <= ctx.options.quick_move_s:
-            ctx.counters.cache_hits += 1
+        if quickest.keeps_hint(cached):
             return hinted, cached
-        # Bound from where the arm was predicted to be then (see bind_pick); the hint's
-        # spot comes first below, so it is compared with that spot's other yaws.
-        chosen = (cost, cached)
 
     shape = obj.geometry
     others = predicted.others(obj_id)
@@ -358,7 +353,6 @@ def bind_place(
         yaws = _ordered_yaws(ctx, spot, tool_in_object)
         if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
             yaws.insert(0, kept[1])
-        alternatives = opts.move_alternatives
         for yaw in yaws:
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
@@ -366,12 +360,9 @@ def bind_place(
             if opts.hand_check_first and hand_blocked(tool):
                 skipped.append((placement, tool, order))
                 continue
-            ik_options = opts.ik
-            if chosen is not None:
-                if alternatives <= 0:
-                    break
-                alternatives -= 1
-                ik_options = opts.local_ik  # near where the arm is (see bind_pick)
+            ik_options = quickest.ik_options()
+            if ik_options is None:
+                break
             outcome = attempt(placement, tool, order, ik_options)
             if outcome is None:
                 failures += 1
@@ -382,19 +373,15 @@ def bind_place(
                     break
                 continue
             if isinstance(outcome, PlaceConfigs):
-                cost = ctx.move_time(predicted.q, outcome.pre_q)
-                if chosen is None or cost < chosen[0]:
-                    chosen = (cost, outcome)
-                if cost <= opts.quick_move_s or not ctx.next_to_run:
+                if quickest.offer(outcome):
                     break
                 continue
             if better(outcome, best):
                 best = outcome
-        if chosen is not None:
-            if hinted is not None and chosen[1] is cached:
-                ctx.counters.cache_hits += 1
-                return hinted, cached
-            return _geometry(ctx, obj, held, chosen[1]), chosen[1]
+        if quickest.best is not None:
+            if hinted is not None and quickest.best_is_hint():
+                return hinted, quickest.best
+            return _geometry(ctx, obj, held, quickest.best), quickest.best
     for placement, tool, order in skipped:
         outcome = attempt(placement, tool, order)
         if isinstance(outcome, PlaceConfigs):  # a contact within the check's slack
