@@ -55,6 +55,10 @@ class ReasonerOptions:
     # Yaws of one spot are tried in order of preference; after this many IK failures
     # the spot is abandoned (the remaining yaws face away from the robot).
     spot_ik_failures: int = 12
+    # A slot is the only spot there is, at the edge of the reach reached over a few
+    # degrees of heading only: where none of its yaws has an IK solution, this many
+    # more are tried between each two of them (0: none).
+    slot_yaws_between: int = 2
     # A set-down yaw whose hand (or held object) already touches something with the
     # tool at the release pose is turned down before any IK: no arm configuration
     # reaching that pose can be free. In a crowd most yaws of a spot are such, each

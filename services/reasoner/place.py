@@ -143,10 +143,17 @@ def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray
     return np.asarray(np.linalg.norm(p - (a + s[:, None] * ab), axis=1))
 
 
-def _ordered_yaws(ctx: BindContext, spot: np.ndarray, tool_in_object: pin.SE3) -> list[float]:
+def _ordered_yaws(
+    ctx: BindContext, spot: np.ndarray, tool_in_object: pin.SE3
+) -> tuple[list[float], list[float]]:
     """The held grasp's yaws about the placed object's axis, those with the hand between
-    the robot and the spot first (the ones the arm reaches)."""
+    the robot and the spot first (the ones the arm reaches); and `slot_yaws_between`
+    more between each two of them, in the same order (tried at a slot where none of
+    the first had any IK solution)."""
     yaws = grasps.side_grasp_yaws(grasps.random_yaw_start(ctx.rng), ctx.max_grasps)
+    n = ctx.options.slot_yaws_between
+    step = 2.0 * math.pi / len(yaws) / (n + 1)
+    between = [yaw + k * step for yaw in yaws for k in range(1, n + 1)]
     outward = spot - np.asarray(ctx.base_xy)
     norm = float(np.linalg.norm(outward))
     outward = outward / norm if norm > 1e-9 else np.array([1.0, 0.0])
@@ -158,7 +165,7 @@ def _ordered_yaws(ctx: BindContext, spot: np.ndarray, tool_in_object: pin.SE3) -
         c, s = math.cos(yaw), math.sin(yaw)
         return -((c * a0 - s * a1) * o0 + (s * a0 + c * a1) * o1)
 
-    return sorted(yaws, key=facing)
+    return sorted(yaws, key=facing), sorted(between, key=facing)
 
 
 def _place_valid(
@@ -349,11 +356,22 @@ def bind_place(
     # check (and says "no IK" where there is none).
     skipped: list[tuple[Pose, pin.SE3, int]] = []
     for spot in spots:
-        failures = 0
-        yaws = _ordered_yaws(ctx, spot, tool_in_object)
+        failures, reached = 0, False
+        yaws, between = _ordered_yaws(ctx, spot, tool_in_object)
         if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
             yaws.insert(0, kept[1])
-        for yaw in yaws:
+        first = len(yaws)
+        if support.slot_pose is not None:
+            # At the edge of the reach (non_monotonic/8_cylinders' outer slots, 0.93 m
+            # out) a grasp has an IK solution over a few degrees of heading only, and
+            # the 40 samples can miss them all: measured on its surface_8 (Panda, h=6,
+            # seed 4: a run that failed after 5 resets, each relearning cannotStack of
+            # the goal slot), none of 40 yaws had one, and one between them did
+            # (`slot_yaws_between`). When none of the first had any, those are tried.
+            yaws = [*yaws, *between]
+        for n_tried, yaw in enumerate(yaws):
+            if n_tried == first and reached:
+                break
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
             tool = pose_to_se3(placement) * tool_in_object
@@ -364,6 +382,7 @@ def bind_place(
             if ik_options is None:
                 break
             outcome = attempt(placement, tool, order, ik_options)
+            reached = reached or outcome is not None
             if outcome is None:
                 failures += 1
                 # A slot is the only spot there is: every yaw is tried (at the edge of

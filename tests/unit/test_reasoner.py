@@ -641,6 +641,30 @@ def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik
     assert quick.ik_calls < slow.ik_calls / 3  # ...for a fraction of the IK (455 vs 1736)
 
 
+def test_a_set_down_on_a_slot_at_the_edge_of_the_reach_tries_the_yaws_between() -> None:
+    # A check from non_monotonic/8_cylinders (Panda, h=6, seed 4), written out by the
+    # executive after its fifth reset: a perturbation had knocked object_0 off its goal
+    # slot surface_8 (0.93 m out) to near the robot. None of the 40 set-down yaws there
+    # has an IK solution with the grasp the pick is bound with; the run had learned
+    # cannotStack(object_0, surface_8), found no plan, and failed.
+    from pathlib import Path
+
+    data = Path(__file__).parent / "data" / "edge_of_reach_stack.json"
+    request = CheckRequest.model_validate_json(data.read_text())
+    assert [str(a) for a in request.actions[1:]] == [
+        "pick(object_0, table)", "stack(object_0, surface_8)"
+    ]
+    coarse = check(request, replace(ReasonerOptions(), slot_yaws_between=0))
+    assert coarse.failure is not None and coarse.failure.action_index == 2
+    assert coarse.failure.obstructors == []
+    assert "no IK solution" in coarse.failure.message
+    fine = check(request)
+    assert fine.failure is None and len(fine.geometry) == 3
+    placed = fine.geometry[2].placement
+    assert placed is not None
+    assert placed.xyz[:2] == pytest.approx((-0.25, 0.9), abs=1e-6)  # surface_8's centre
+
+
 def _move_time(robot: RobotModel, a: list[float], b: list[float]) -> float:
     return segment_duration(a, b, robot.max_velocity, robot.max_acceleration)
 
