@@ -68,6 +68,13 @@ class ReasonerOptions:
     # just placed, the placement is drawn again (away from the spot that blocked) up
     # to this many times before the failure is reported.
     placement_retries: int = 5
+    # ...and all of them together, in one check, this many times: each redraw binds
+    # every action after it again. Measured on clutter_table/40/problem_6 (Panda, h=inf,
+    # a whole plan of 41-47 actions among 40 cylinders): up to 22 redraws and 5800 IK
+    # calls in one check, and 92 checks in the 600 s without a feasible plan; with 6,
+    # 1116-3871 IK calls for the two costliest of those checks, and the run succeeded
+    # with 296 s of planning.
+    redraws_per_check: int = 6
     # A redrawn placement keeps this far (m) from the spots that blocked before.
     avoid_radius: float = 0.10
     # Spots closer than this (m) to the strip from the robot base to the goal's object

@@ -141,7 +141,11 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
         result = _bind(ctx, world, action, ik)
         if isinstance(result, Failure):
             j = _blocking_placement(result, request.actions, geometry, index)
-            if j is not None and redraws.get(j, 0) < options.placement_retries:
+            if (
+                j is not None
+                and redraws.get(j, 0) < options.placement_retries
+                and sum(redraws.values()) < options.redraws_per_check
+            ):
                 # Backtrack: the object this check placed at action j is in the way.
                 placement = geometry[j].placement
                 assert placement is not None

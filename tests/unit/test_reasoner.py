@@ -665,6 +665,25 @@ def test_a_set_down_on_a_slot_at_the_edge_of_the_reach_tries_the_yaws_between() 
     assert placed.xyz[:2] == pytest.approx((-0.25, 0.9), abs=1e-6)  # surface_8's centre
 
 
+def test_one_check_redraws_its_placements_a_bounded_number_of_times() -> None:
+    # A whole-plan check from clutter_table/40/problem_6 (Panda, h=inf), written out by
+    # the executive: 41 actions among 40 cylinders, where later picks keep finding the
+    # objects this check set down in their way. Redrawing each of them up to
+    # `placement_retries` times had cost 22 redraws and 4898 IK calls in this check.
+    from pathlib import Path
+
+    data = Path(__file__).parent / "data" / "whole_plan_backtracking.json"
+    request = CheckRequest.model_validate_json(data.read_text())
+    assert len(request.actions) == 41
+    unbounded = check(request, replace(ReasonerOptions(), redraws_per_check=1000))
+    bounded = check(request)
+    for reply in (unbounded, bounded):
+        # Either way the check ends at an obstructed pick, naming what to move.
+        assert reply.failure is not None and reply.failure.reason == "obstructed"
+        assert reply.failure.obstructors
+    assert bounded.ik_calls < unbounded.ik_calls / 2  # 1116 against 4898
+
+
 def _move_time(robot: RobotModel, a: list[float], b: list[float]) -> float:
     return segment_duration(a, b, robot.max_velocity, robot.max_acceleration)
 
