@@ -131,6 +131,11 @@ class BindContext:
     # The first action of the check: the one the executive runs next, from where the
     # arm is now (ReasonerOptions.quick_move_s).
     next_to_run: bool = False
+    # A set-down whose grasp is final: the object is held already, or its pick in this
+    # check was bound again with the highest grasps first. Only then are the yaws
+    # between a slot's samples tried (`slot_yaws_between`): with a lower grasp that
+    # reaches none of them, the pick is bound higher instead, for fewer IK calls.
+    grasp_final: bool = True
 
     def fail(
         self,

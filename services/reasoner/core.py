@@ -87,7 +87,19 @@ def _pick_to_raise(failure: Failure, actions: list[Action], index: int) -> int |
     or only fixed things in the way): picked higher up, the arm reaches farther."""
     if failure.action.name not in PLACE_ACTIONS or failure.obstructors:
         return None
-    obj = failure.action.args[0]
+    return _earlier_pick(actions, index)
+
+
+def _grasp_final(actions: list[Action], index: int, raised: set[int]) -> bool:
+    """Whether a set-down at `index` holds its object with the grasp it will keep: no
+    earlier pick of it in this check, or that pick bound again already."""
+    k = _earlier_pick(actions, index)
+    return k is None or k in raised
+
+
+def _earlier_pick(actions: list[Action], index: int) -> int | None:
+    """The earlier action of this check that picked the object of action `index`."""
+    obj = actions[index].args[0]
     for j in range(index - 1, -1, -1):
         a = actions[j]
         if a.name in PICK_ACTIONS and a.args[0] == obj:
@@ -137,6 +149,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             grasps_from_above=options.grasps_from_above if request.grasps_from_above else (),
             highest_grasps_first=index in raised,
             next_to_run=index == 0,
+            grasp_final=_grasp_final(request.actions, index, raised),
         )
         result = _bind(ctx, world, action, ik)
         if isinstance(result, Failure):

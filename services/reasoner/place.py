@@ -361,7 +361,7 @@ def bind_place(
         if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
             yaws.insert(0, kept[1])
         first = len(yaws)
-        if support.slot_pose is not None:
+        if support.slot_pose is not None and ctx.grasp_final:
             # At the edge of the reach (non_monotonic/8_cylinders' outer slots, 0.93 m
             # out) a grasp has an IK solution over a few degrees of heading only, and
             # the 40 samples can miss them all: measured on its surface_8 (Panda, h=6,
