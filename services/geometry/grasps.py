@@ -50,6 +50,15 @@ def side_grasp_yaws(start: float, count: int) -> list[float]:
     return [math.fmod(start + k * step, 2.0 * math.pi) % (2.0 * math.pi) for k in range(count)]
 
 
+def yaws_between(yaws: list[float], per_gap: int) -> list[float]:
+    """`per_gap` yaws evenly between each of the evenly spaced `yaws` and the next (its
+    gap split in per_gap + 1), in the order of `yaws`."""
+    if not yaws or per_gap < 1:
+        return []
+    step = 2.0 * math.pi / len(yaws)
+    return [yaw + k * step / (per_gap + 1) for yaw in yaws for k in range(1, per_gap + 1)]
+
+
 def random_yaw_start(rng: np.random.Generator) -> float:
     return float(rng.uniform(0.0, 2.0 * math.pi))
 

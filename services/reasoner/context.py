@@ -55,10 +55,11 @@ class ReasonerOptions:
     # Yaws of one spot are tried in order of preference; after this many IK failures
     # the spot is abandoned (the remaining yaws face away from the robot).
     spot_ik_failures: int = 12
-    # A slot is the only spot there is, at the edge of the reach reached over a few
-    # degrees of heading only: where none of its yaws has an IK solution, this many
-    # more are tried between each two of them (0: none).
-    slot_yaws_between: int = 2
+    # At the edge of the reach an object or a slot is reached over a few degrees of
+    # heading only: where none of the sampled yaws of a pick (at the highest grasp) or
+    # of a set-down on a slot has an IK solution, this many more are tried between
+    # each two of them (0: none; 2: 3 degrees apart with 40 samples).
+    yaws_between: int = 2
     # A set-down yaw whose hand (or held object) already touches something with the
     # tool at the release pose is turned down before any IK: no arm configuration
     # reaching that pose can be free. In a crowd most yaws of a spot are such, each
@@ -133,7 +134,7 @@ class BindContext:
     next_to_run: bool = False
     # A set-down whose grasp is final: the object is held already, or its pick in this
     # check was bound again with the highest grasps first. Only then are the yaws
-    # between a slot's samples tried (`slot_yaws_between`): with a lower grasp that
+    # between a slot's samples tried (`yaws_between`): with a lower grasp that
     # reaches none of them, the pick is bound higher instead, for fewer IK calls.
     grasp_final: bool = True
 

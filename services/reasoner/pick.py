@@ -241,11 +241,9 @@ def bind_pick(
             # only a few degrees of yaw have an IK solution, and then only high up:
             # for the Panda, 142-148 and 180 degrees of 180 yaws tried there at 0.9 of
             # the height. The 40 samples can miss them all; when they did, the yaws
-            # between them are tried at the highest grasp, 3 degrees apart.
-            step = 2.0 * np.pi / len(yaws)
-            for yaw in yaws:
-                for third in (1.0, 2.0):
-                    yield (max(heights), 0.0, 0.0, float(yaw + third * step / 3.0))
+            # between them are tried at the highest grasp (`yaws_between`).
+            for yaw in grasps.yaws_between(yaws, opts.yaws_between):
+                yield (max(heights), 0.0, 0.0, float(yaw))
 
     for order, (height, standoff, pitch, yaw) in enumerate(sweep()):
         # The next height is tried only while no grasp at the one before had any IK

@@ -147,13 +147,11 @@ def _ordered_yaws(
     ctx: BindContext, spot: np.ndarray, tool_in_object: pin.SE3
 ) -> tuple[list[float], list[float]]:
     """The held grasp's yaws about the placed object's axis, those with the hand between
-    the robot and the spot first (the ones the arm reaches); and `slot_yaws_between`
-    more between each two of them, in the same order (tried at a slot where none of
-    the first had any IK solution)."""
+    the robot and the spot first (the ones the arm reaches); and the yaws between them
+    (`yaws_between`), in the same order (tried at a slot where none of the first had
+    any IK solution)."""
     yaws = grasps.side_grasp_yaws(grasps.random_yaw_start(ctx.rng), ctx.max_grasps)
-    n = ctx.options.slot_yaws_between
-    step = 2.0 * math.pi / len(yaws) / (n + 1)
-    between = [yaw + k * step for yaw in yaws for k in range(1, n + 1)]
+    between = grasps.yaws_between(yaws, ctx.options.yaws_between)
     outward = spot - np.asarray(ctx.base_xy)
     norm = float(np.linalg.norm(outward))
     outward = outward / norm if norm > 1e-9 else np.array([1.0, 0.0])
@@ -367,7 +365,7 @@ def bind_place(
             # the 40 samples can miss them all: measured on its surface_8 (Panda, h=6,
             # seed 4: a run that failed after 5 resets, each relearning cannotStack of
             # the goal slot), none of 40 yaws had one, and one between them did
-            # (`slot_yaws_between`). When none of the first had any, those are tried.
+            # (`yaws_between`). When none of the first had any, those are tried.
             yaws = [*yaws, *between]
         for n_tried, yaw in enumerate(yaws):
             if n_tried == first and reached:

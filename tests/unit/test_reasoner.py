@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pinocchio as pin
@@ -618,14 +619,17 @@ def test_at_the_edge_of_the_reach_the_yaws_between_the_samples_are_tried(
     )
 
 
+def _recorded_check(name: str) -> CheckRequest:
+    """A check request the executive wrote out during a run (tests/unit/data)."""
+    data = Path(__file__).parent / "data" / f"{name}.json"
+    return CheckRequest.model_validate_json(data.read_text())
+
+
 def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik() -> None:
     # A check from clutter_table/40/problem_12 (Panda, h=6, 16 actions in), written out
     # by the executive: five cached actions and a new set-down of object_39 among 39
     # others, where most yaws of the best-ranked spots put a finger into a neighbour.
-    from pathlib import Path
-
-    data = Path(__file__).parent / "data" / "crowded_set_down.json"
-    request = CheckRequest.model_validate_json(data.read_text())
+    request = _recorded_check("crowded_set_down")
     assert str(request.actions[-1]) == "place(object_39, table)"
     # The cached first action is not looked at again for a quicker grasp: this test is
     # about the set-down at the end.
@@ -647,14 +651,11 @@ def test_a_set_down_on_a_slot_at_the_edge_of_the_reach_tries_the_yaws_between() 
     # slot surface_8 (0.93 m out) to near the robot. None of the 40 set-down yaws there
     # has an IK solution with the grasp the pick is bound with; the run had learned
     # cannotStack(object_0, surface_8), found no plan, and failed.
-    from pathlib import Path
-
-    data = Path(__file__).parent / "data" / "edge_of_reach_stack.json"
-    request = CheckRequest.model_validate_json(data.read_text())
+    request = _recorded_check("edge_of_reach_stack")
     assert [str(a) for a in request.actions[1:]] == [
         "pick(object_0, table)", "stack(object_0, surface_8)"
     ]
-    coarse = check(request, replace(ReasonerOptions(), slot_yaws_between=0))
+    coarse = check(request, replace(ReasonerOptions(), yaws_between=0))
     assert coarse.failure is not None and coarse.failure.action_index == 2
     assert coarse.failure.obstructors == []
     assert "no IK solution" in coarse.failure.message
@@ -670,10 +671,7 @@ def test_one_check_redraws_its_placements_a_bounded_number_of_times() -> None:
     # the executive: 41 actions among 40 cylinders, where later picks keep finding the
     # objects this check set down in their way. Redrawing each of them up to
     # `placement_retries` times had cost 22 redraws and 4898 IK calls in this check.
-    from pathlib import Path
-
-    data = Path(__file__).parent / "data" / "whole_plan_backtracking.json"
-    request = CheckRequest.model_validate_json(data.read_text())
+    request = _recorded_check("whole_plan_backtracking")
     assert len(request.actions) == 41
     unbounded = check(request, replace(ReasonerOptions(), redraws_per_check=1000))
     bounded = check(request)
