@@ -195,9 +195,7 @@ class CollisionWorld:
         ignored, touch = _frozen(ignore), _frozen(held_may_touch)
         held_ignored = self._held is not None and self._held.object_id in ignored
         objects = self._gmodel.geometryObjects
-        ids = self._obstacle_ids
-        gids = [self._obstacle_geom[oid] for oid in ids]
-        centres = np.array([objects[g].placement.translation for g in gids])
+        ids, gids, centres = self._obstacle_ids, self._obstacle_gids, self._obstacle_centres
         # Bounding spheres first: only the pairs whose spheres meet reach coal.
         placed = [local * rel for _, rel, _, _ in parts]
         part_centres = np.array([p.act(c) for p, (_, _, c, _) in zip(placed, parts, strict=True)])
@@ -263,7 +261,9 @@ class CollisionWorld:
         self._poses[object_id] = pose
         gid = self._obstacle_geom.get(object_id)
         if gid is not None:  # a held object has no obstacle entry; its pose is the grasp's
-            self._gmodel.geometryObjects[gid].placement = self._base_inv * pose_to_se3(pose)
+            placement = self._base_inv * pose_to_se3(pose)
+            self._gmodel.geometryObjects[gid].placement = placement
+            self._obstacle_centres[self._obstacle_index[object_id]] = placement.translation
 
     def set_held(self, held: HeldObject | None) -> None:
         """Attach `held` to the tool (or release): a released object stays an obstacle at
@@ -387,6 +387,14 @@ class CollisionWorld:
         self._gmodel = gm
         self._gdata = gm.createData()
         self._obstacle_ids = list(self._obstacle_geom)
+        # Kept beside the model for the hand check's sphere test (tool_collisions), which
+        # runs for every yaw of every spot: read back from the model each time, these
+        # had been most of its cost.
+        self._obstacle_index = {oid: k for k, oid in enumerate(self._obstacle_ids)}
+        self._obstacle_gids = [self._obstacle_geom[oid] for oid in self._obstacle_ids]
+        self._obstacle_centres = np.array(
+            [gm.geometryObjects[g].placement.translation for g in self._obstacle_gids]
+        ).reshape(-1, 3)
         spheres = [_sphere(gm.geometryObjects[self._obstacle_geom[o]].geometry)
                    for o in self._obstacle_ids]
         self._obstacle_radii = np.array([float(np.linalg.norm(c)) + r for c, r in spheres])

@@ -81,6 +81,14 @@ class ReasonerOptions:
     # Spots closer than this (m) to the strip from the robot base to the goal's object
     # are tried last.
     corridor_half_width: float = 0.12
+    # A spot in such a strip to an object this check picks later (BindContext.
+    # later_picks) is weighed down by this much (0: not looked at). Less than the goal's
+    # strip and than a far spot (1.0 each): weighed as those, far spots whose yaws mostly
+    # have no IK came first. Traced on clutter_table/40/problem_12 (Panda, h=inf): 6 of
+    # 14 failed whole-plan checks had spent their redraws on placements that blocked a
+    # pick later in the plan; on a recorded check of problem_6, with the redraws
+    # unbounded, 1393 IK calls instead of 4898 (tests/unit/test_reasoner.py).
+    later_pick_weight: float = 0.5
     # Per object whose picking a spot would obstruct (the spot within `fan_radius` of
     # it, on its side towards the robot), in metres of open space.
     fan_weight: float = 0.03
@@ -127,6 +135,7 @@ class BindContext:
     avoid: tuple[tuple[float, float], ...] = ()  # spots (x, y) a placement must keep off
     protected: tuple[str, ...] = ()  # objects named as obstructors only as a last resort
     corridor_to: tuple[float, float] | None = None  # where the goal's object stands
+    later_picks: tuple[tuple[float, float], ...] = ()  # where those picked later stand
     grasps_from_above: tuple[tuple[float, float], ...] = ()  # as the request asks
     highest_grasps_first: bool = False  # a pick bound again for a set-down out of reach
     # The first action of the check: the one the executive runs next, from where the

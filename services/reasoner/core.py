@@ -65,6 +65,16 @@ def _goal_xy(world: PredictedWorld) -> tuple[float, float] | None:
     return (obj.pose.xyz[0], obj.pose.xyz[1])
 
 
+def _later_picks(
+    world: PredictedWorld, actions: list[Action], index: int
+) -> tuple[tuple[float, float], ...]:
+    """Where the objects picked after action `index` stand now (not the one held)."""
+    held = world.held.object_id if world.held is not None else None
+    ids = dict.fromkeys(a.args[0] for a in actions[index + 1 :] if a.name in PICK_ACTIONS)
+    spots = (world.object(i) for i in ids if i != held)
+    return tuple((o.pose.xyz[0], o.pose.xyz[1]) for o in spots if o is not None)
+
+
 def _blocking_placement(
     failure: Failure, actions: list[Action], bound: list[ActionGeometry], index: int
 ) -> int | None:
@@ -146,6 +156,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
             avoid=avoid.get(index, ()),
             protected=tuple(request.protected),
             corridor_to=_goal_xy(world),
+            later_picks=_later_picks(world, request.actions, index),
             grasps_from_above=options.grasps_from_above if request.grasps_from_above else (),
             highest_grasps_first=index in raised,
             next_to_run=index == 0,

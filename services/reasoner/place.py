@@ -132,6 +132,12 @@ def candidate_spots(
         # spot there would make the placed object the next obstruction.
         d = _segment_distance(xy[idx], np.asarray(ctx.base_xy), np.asarray(ctx.corridor_to))
         score = score - (d < opts.corridor_half_width) * 1.0
+    if ctx.later_picks and opts.later_pick_weight > 0:
+        base = np.asarray(ctx.base_xy)
+        strips = np.zeros(len(idx), dtype=bool)
+        for c in ctx.later_picks:
+            strips |= _segment_distance(xy[idx], base, np.asarray(c)) < opts.corridor_half_width
+        score = score - strips * opts.later_pick_weight
     order = idx[np.argsort(-score, kind="stable")]
     return [xy[i] for i in order[: opts.max_spots]], []
 
@@ -341,18 +347,24 @@ def bind_place(
         hits = _place_hits(holding, released, obj_id, surface_id, configs)
         return blockage(hits, object_ids, {obj_id}, order)
 
-    def hand_blocked(tool: pin.SE3) -> bool:
+    def hand_hits(tool: pin.SE3) -> set[str]:
         # As `release_free` sees it; `released` ignores the object being set down, so
-        # where that object stands does not matter here.
-        return bool(
-            holding.tool_collisions(tool, held_may_touch=(surface_id,))
-            or released.tool_collisions(tool, ignore=(obj_id,))
+        # where that object stands does not matter here. The second query only when
+        # the first finds nothing: either names what is in the way.
+        return holding.tool_collisions(tool, held_may_touch=(surface_id,)) or (
+            released.tool_collisions(tool, ignore=(obj_id,))
         )
 
-    # Yaws turned down by the hand check, in order: if no spot is found they go
+    # A slot's yaws turned down by the hand check, in order: if none is free they go
     # through IK after all, so the failure names what it would have named without the
-    # check (and says "no IK" where there is none).
+    # check (and says "no IK" where there is none: another slot, or a higher pick).
     skipped: list[tuple[Pose, pin.SE3, int]] = []
+    # On an open surface they are named by what their hand touches instead, without IK:
+    # the executive learns nothing from what blocks a place on one (Knowledge.learn), and
+    # within the check the names only say which placement to redraw. Traced on
+    # clutter_table/40/problem_12 (Panda, h=inf): a place on the crowded table that found
+    # no spot had cost 4300-9300 IK calls (16-33 s), most of them for those names.
+    hand_named: Blockage | None = None
     for spot in spots:
         failures, reached = 0, False
         yaws, between = _ordered_yaws(ctx, spot, tool_in_object)
@@ -373,8 +385,13 @@ def bind_place(
             order += 1
             placement = Pose(xyz=(float(spot[0]), float(spot[1]), z), rpy=(0.0, 0.0, yaw))
             tool = pose_to_se3(placement) * tool_in_object
-            if opts.hand_check_first and hand_blocked(tool):
-                skipped.append((placement, tool, order))
+            if opts.hand_check_first and (hits := hand_hits(tool)):
+                if support.slot_pose is not None:
+                    skipped.append((placement, tool, order))
+                else:
+                    named = blockage(hits, object_ids, {obj_id}, order)
+                    if better(named, hand_named):
+                        hand_named = named
                 continue
             ik_options = quickest.ik_options()
             if ik_options is None:
@@ -399,6 +416,8 @@ def bind_place(
             if hinted is not None and quickest.best_is_hint():
                 return hinted, quickest.best
             return _geometry(ctx, obj, held, quickest.best), quickest.best
+    if hand_named is not None and better(hand_named, best):
+        best = hand_named
     for placement, tool, order in skipped:
         outcome = attempt(placement, tool, order)
         if isinstance(outcome, PlaceConfigs):  # a contact within the check's slack

@@ -246,6 +246,39 @@ def test_place_with_no_room_fails_no_placement(robot: RobotModel) -> None:
     assert reply.failure.action_index == 1
 
 
+def test_a_spot_ringed_by_neighbours_is_named_by_what_its_hand_touches(
+    robot: RobotModel,
+) -> None:
+    # Every spot of the region keeps its clearance, but a ring of neighbours stands
+    # where the hand goes at every yaw: the failure names them, and on an open surface
+    # no IK is spent to find out (the executive learns nothing from a table's blockers).
+    cyl = Cylinder(radius=0.015, height=0.2)
+    centre = (0.5, 0.0)
+    table = Surface(
+        id="table",
+        pose=Pose(xyz=(0.3, 0.0, -0.03)),
+        size=(1.3, 0.75, 0.05),
+        placement_region=(centre[0] - 0.005, centre[0] + 0.005, -0.005, 0.005),
+    )
+    ring = [
+        MovableObject(
+            id=f"r{k}",
+            geometry=cyl,
+            pose=Pose(xyz=(centre[0] + 0.06 * math.cos(k * math.pi / 4),
+                           centre[1] + 0.06 * math.sin(k * math.pi / 4), 0.096)),
+        )
+        for k in range(8)
+    ]
+    can = MovableObject(id="can", geometry=cyl, pose=Pose(xyz=(0.45, -0.25, 0.096)))
+    scene = Scene(name="ringed", surfaces=[table], objects=[can, *ring], goal=Goal(holding="can"))
+    picked = run(scene, robot, act("pick", "can"))
+    reply = run(scene, robot, act("pick", "can"), act("place", "can"))
+    assert reply.failure is not None
+    assert reply.failure.reason == "no_placement" and reply.failure.action_index == 1
+    assert reply.failure.obstructors and set(reply.failure.obstructors) <= {o.id for o in ring}
+    assert reply.ik_calls == picked.ik_calls  # the set-down asked IK nothing
+
+
 # ------------------------------------------------------- horizon, cache, determinism
 
 
@@ -437,7 +470,14 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
 ) -> None:
     """Mid-carry the object turned in the hand: the cached placement no longer fits the
     grasp, but its spot is tried first, so the hand need not go elsewhere."""
-    reply = run(clutter, robot, act("pick", "object_11"), act("place", "object_11"))
+    # The spots ranked as when this was written (a spot nearer in, where the turned
+    # grasp fits another yaw, comes first at the default comfortable_reach).
+    opts = replace(ReasonerOptions(), comfortable_reach=0.8)
+    first = CheckRequest(
+        state=home_state(clutter, robot),
+        actions=[act("pick", "object_11"), act("place", "object_11")],
+    )
+    reply = check(first, opts)
     assert reply.failure is None, reply.failure
     pick, place = reply.geometry
     assert place.placement is not None
@@ -445,7 +485,9 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
     turned = pose_to_se3(pick.grasp) * tip
     held = HeldObject(object_id="object_11", grasp=se3_to_pose(turned))
     state = WorldState(scene=clutter, q=place.pre_q, held=held)
-    again = check(CheckRequest(state=state, actions=[act("place", "object_11")], hints=[place]))
+    again = check(
+        CheckRequest(state=state, actions=[act("place", "object_11")], hints=[place]), opts
+    )
     assert again.failure is None, again.failure
     assert again.cache_hits == 0  # not reused as it was: the grasp differs
     new = again.geometry[0]
@@ -669,17 +711,32 @@ def test_a_set_down_on_a_slot_at_the_edge_of_the_reach_tries_the_yaws_between() 
 def test_one_check_redraws_its_placements_a_bounded_number_of_times() -> None:
     # A whole-plan check from clutter_table/40/problem_6 (Panda, h=inf), written out by
     # the executive: 41 actions among 40 cylinders, where later picks keep finding the
-    # objects this check set down in their way. Redrawing each of them up to
-    # `placement_retries` times had cost 22 redraws and 4898 IK calls in this check.
+    # objects this check set down in their way. With placements blind to the later
+    # picks (as when it was recorded), redrawing each of them up to `placement_retries`
+    # times had cost 22 redraws and 4898 IK calls in this check.
     request = _recorded_check("whole_plan_backtracking")
     assert len(request.actions) == 41
-    unbounded = check(request, replace(ReasonerOptions(), redraws_per_check=1000))
-    bounded = check(request)
+    blind = replace(ReasonerOptions(), later_pick_weight=0.0)
+    unbounded = check(request, replace(blind, redraws_per_check=1000))
+    bounded = check(request, blind)
     for reply in (unbounded, bounded):
         # Either way the check ends at an obstructed pick, naming what to move.
         assert reply.failure is not None and reply.failure.reason == "obstructed"
         assert reply.failure.obstructors
     assert bounded.ik_calls < unbounded.ik_calls / 2  # 1116 against 4898
+
+
+def test_placements_keep_off_the_way_to_the_objects_picked_later_in_the_check() -> None:
+    # The same check, its redraws unbounded: placements that keep out of the strips
+    # from the base to the objects the plan picks later block fewer of those picks,
+    # so the check redraws less (1393 IK calls against 4898) and gets as far.
+    request = _recorded_check("whole_plan_backtracking")
+    unbounded = replace(ReasonerOptions(), redraws_per_check=1000)
+    blind = check(request, replace(unbounded, later_pick_weight=0.0))
+    seeing = check(request, unbounded)
+    assert seeing.ik_calls < blind.ik_calls / 2
+    assert seeing.failure is not None and blind.failure is not None
+    assert seeing.failure.action_index >= 28
 
 
 def _move_time(robot: RobotModel, a: list[float], b: list[float]) -> float:
