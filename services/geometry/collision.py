@@ -388,8 +388,8 @@ class CollisionWorld:
         self._gdata = gm.createData()
         self._obstacle_ids = list(self._obstacle_geom)
         # Kept beside the model for the hand check's sphere test (tool_collisions), which
-        # runs for every yaw of every spot: read back from the model each time, these
-        # had been most of its cost.
+        # runs for every yaw of every spot: read back from the model on each call, these
+        # cost about a sixth of it (measured on a 42-action check of Clutter 40).
         self._obstacle_index = {oid: k for k, oid in enumerate(self._obstacle_ids)}
         self._obstacle_gids = [self._obstacle_geom[oid] for oid in self._obstacle_ids]
         self._obstacle_centres = np.array(
