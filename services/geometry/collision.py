@@ -395,8 +395,7 @@ class CollisionWorld:
         self._obstacle_centres = np.array(
             [gm.geometryObjects[g].placement.translation for g in self._obstacle_gids]
         ).reshape(-1, 3)
-        spheres = [_sphere(gm.geometryObjects[self._obstacle_geom[o]].geometry)
-                   for o in self._obstacle_ids]
+        spheres = [_sphere(gm.geometryObjects[g].geometry) for g in self._obstacle_gids]
         self._obstacle_radii = np.array([float(np.linalg.norm(c)) + r for c, r in spheres])
         self._hand_key = None  # the hand's shapes are made again for this model
         self._pair_label: list[str] = labels

@@ -127,19 +127,26 @@ def candidate_spots(
         # the arm reaches: tried last, they cost no IK while a nearer one does.
         far = np.linalg.norm(xy[idx] - base[None, :], axis=1) > opts.comfortable_reach
         score = score - far * 1.0
+    # The arm reaches an object over the strip from its base to it; a spot there would
+    # make the placed object the next obstruction: of the goal's object above all.
     if ctx.corridor_to is not None:
-        # The arm reaches the goal's object over the strip from its base to it; a
-        # spot there would make the placed object the next obstruction.
-        d = _segment_distance(xy[idx], np.asarray(ctx.base_xy), np.asarray(ctx.corridor_to))
-        score = score - (d < opts.corridor_half_width) * 1.0
+        score = score - _in_strips(ctx, xy[idx], (ctx.corridor_to,)) * 1.0
     if ctx.later_picks and opts.later_pick_weight > 0:
-        base = np.asarray(ctx.base_xy)
-        strips = np.zeros(len(idx), dtype=bool)
-        for c in ctx.later_picks:
-            strips |= _segment_distance(xy[idx], base, np.asarray(c)) < opts.corridor_half_width
-        score = score - strips * opts.later_pick_weight
+        score = score - _in_strips(ctx, xy[idx], ctx.later_picks) * opts.later_pick_weight
     order = idx[np.argsort(-score, kind="stable")]
     return [xy[i] for i in order[: opts.max_spots]], []
+
+
+def _in_strips(
+    ctx: BindContext, p: np.ndarray, targets: tuple[tuple[float, float], ...]
+) -> np.ndarray:
+    """Whether each point in `p` lies within `corridor_half_width` of the strip from
+    the robot base to any of `targets`."""
+    base = np.asarray(ctx.base_xy)
+    inside = np.zeros(len(p), dtype=bool)
+    for target in targets:
+        inside |= _segment_distance(p, base, np.asarray(target)) < ctx.options.corridor_half_width
+    return inside
 
 
 def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:

@@ -470,14 +470,7 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
 ) -> None:
     """Mid-carry the object turned in the hand: the cached placement no longer fits the
     grasp, but its spot is tried first, so the hand need not go elsewhere."""
-    # The spots ranked as when this was written (a spot nearer in, where the turned
-    # grasp fits another yaw, comes first at the default comfortable_reach).
-    opts = replace(ReasonerOptions(), comfortable_reach=0.8)
-    first = CheckRequest(
-        state=home_state(clutter, robot),
-        actions=[act("pick", "object_11"), act("place", "object_11")],
-    )
-    reply = check(first, opts)
+    reply = run(clutter, robot, act("pick", "object_11"), act("place", "object_11"))
     assert reply.failure is None, reply.failure
     pick, place = reply.geometry
     assert place.placement is not None
@@ -485,9 +478,7 @@ def test_a_turned_grasp_is_set_down_at_the_hinted_spot(
     turned = pose_to_se3(pick.grasp) * tip
     held = HeldObject(object_id="object_11", grasp=se3_to_pose(turned))
     state = WorldState(scene=clutter, q=place.pre_q, held=held)
-    again = check(
-        CheckRequest(state=state, actions=[act("place", "object_11")], hints=[place]), opts
-    )
+    again = check(CheckRequest(state=state, actions=[act("place", "object_11")], hints=[place]))
     assert again.failure is None, again.failure
     assert again.cache_hits == 0  # not reused as it was: the grasp differs
     new = again.geometry[0]
