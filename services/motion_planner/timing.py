@@ -20,7 +20,7 @@ a times the distance between the interval centres.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -223,12 +223,18 @@ def curve_parameterize(
     """Samples (t, q) of a smooth curve through the waypoints of a densely sampled one
     (the IK waypoints of the tool's straight line), at rest only at its two ends.
 
-    The curve is the cubic Hermite spline through the waypoints, tangents by central
-    differences (C1, so no corner to stop at), crossed with one trapezoidal profile in
-    its parameter. Half of each joint's acceleration limit goes to speeding up along
-    the curve and half to its bending, so every joint stays within both limits. The
-    curve leaves the polyline between waypoints by a little: the caller checks the
-    samples (`time_parameterize` is exact).
+    The curve is a cubic Hermite spline through the waypoints with monotone tangents
+    (per joint, the harmonic mean of the neighbouring steps, zero where the joint turns
+    back), so no joint overshoots its waypoints: near the stretched arm a waypoint sits
+    at a joint limit, and an overshoot crossed it. Its speed varies along it: near the
+    stretched arm the last centimetre of a tool line can turn a joint by 0.3 rad, and
+    one speed for the whole curve, set by that stretch, took longer than stopping at
+    every waypoint. The speed profile is the fastest within per-point bounds (forward
+    and backward passes over a grid, constant acceleration in the parameter between
+    grid points); half of each joint's acceleration limit goes to speeding up along the
+    curve and half to its bending, so every joint stays within both limits. The curve
+    leaves the polyline between waypoints by a little: the caller checks the samples
+    (`time_parameterize` is exact).
     """
     pts, vmax, amax = _checked(path, max_velocity, max_acceleration, velocity_scale, dt)
     vias = _distinct(pts)
@@ -236,9 +242,14 @@ def curve_parameterize(
         return time_parameterize(vias, vmax, amax, 1.0, dt)
     p = np.array(vias)
     n = len(p) - 1
+    steps = np.diff(p, axis=0)
     tangents = np.empty_like(p)
-    tangents[1:-1] = 0.5 * (p[2:] - p[:-2])
-    tangents[0], tangents[-1] = p[1] - p[0], p[-1] - p[-2]
+    tangents[0], tangents[-1] = steps[0], steps[-1]
+    before, after = steps[:-1], steps[1:]
+    same_way = before * after > 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        harmonic = np.where(same_way, 2 * before * after / (before + after), 0.0)
+    tangents[1:-1] = harmonic
 
     def at(sigma: float, order: int = 0) -> Vector:
         k = min(int(sigma), n - 1)
@@ -253,18 +264,60 @@ def curve_parameterize(
             h[0] * p[k] + h[1] * tangents[k] + h[2] * p[k + 1] + h[3] * tangents[k + 1]
         )
 
-    grid = np.linspace(0.0, float(n), 16 * n + 1)
-    d1 = np.max([np.abs(at(s, 1)) for s in grid], axis=0)
-    d2 = np.max([np.abs(at(s, 2)) for s in grid], axis=0)
-    moving = d1 > 1e-12
-    v = float(np.min(vmax[moving] / d1[moving]))
-    bending = d2 > 1e-12
-    if np.any(bending):
-        v = min(v, float(np.min(np.sqrt(0.5 * amax[bending] / d2[bending]))))
-    a = float(np.min(0.5 * amax[moving] / d1[moving]))
-    profile = _Profile(v / n, a / n)  # over s = sigma / n in [0, 1]
-    steps = max(1, math.ceil(profile.duration / dt - 1e-9))
-    times = [profile.duration * k / steps for k in range(steps + 1)]
-    samples = [at(min(profile.s(t) * n, float(n))) for t in times]
+    sigma = np.linspace(0.0, float(n), CURVE_GRID * n + 1)
+    speed2, accel = _curve_bounds(sigma, at, vmax, amax)
+    # Fastest profile: at rest at both ends, each grid step at most the bound on
+    # d(sigma)/dt squared, reached or left at most at the bound on its acceleration.
+    ds = np.diff(sigma)
+    v2 = speed2.copy()
+    v2[0] = v2[-1] = 0.0
+    for i in range(len(ds)):
+        v2[i + 1] = min(v2[i + 1], v2[i] + 2 * accel[i] * ds[i])
+    for i in range(len(ds) - 1, -1, -1):
+        v2[i] = min(v2[i], v2[i + 1] + 2 * accel[i] * ds[i])
+    v = np.sqrt(v2)
+    step_t = 2 * ds / np.maximum(v[:-1] + v[1:], 1e-300)
+    grid_t = np.concatenate([[0.0], np.cumsum(step_t)])
+    duration = float(grid_t[-1])
+
+    def sigma_at(t: float) -> float:
+        i = int(np.clip(np.searchsorted(grid_t, t, side="right") - 1, 0, len(ds) - 1))
+        tau = t - grid_t[i]
+        acc = (v2[i + 1] - v2[i]) / (2 * ds[i])
+        return float(min(sigma[i] + v[i] * tau + 0.5 * acc * tau * tau, sigma[i + 1]))
+
+    count = max(1, math.ceil(duration / dt - 1e-9))
+    times = [duration * k / count for k in range(count + 1)]
+    samples = [at(sigma_at(t)) for t in times]
     samples[0], samples[-1] = vias[0], vias[-1]
     return Trajectory(t=times, q=[q.tolist() for q in samples])
+
+
+# Grid points per waypoint interval of `curve_parameterize`'s speed profile, and the
+# share of each bound it uses: the first derivative of the cubic can peak between
+# grid points, by well under 1 % at this spacing.
+CURVE_GRID = 32
+CURVE_MARGIN = 0.98
+
+
+def _curve_bounds(
+    sigma: NDArray[np.float64],
+    at: Callable[[float, int], Vector],
+    vmax: Vector,
+    amax: Vector,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Per grid point, the bound on (d sigma / dt)^2 (velocity, and half of the
+    acceleration for the bending); per grid step, the bound on d2 sigma / dt2 (the other
+    half), the tighter of the step's two ends."""
+    d1 = np.abs(np.array([at(float(x), 1) for x in sigma]))
+    # The second derivative jumps at a waypoint (the spline is C1): both sides count.
+    d2 = np.maximum(
+        np.abs(np.array([at(float(x), 2) for x in sigma])),
+        np.abs(np.array([at(max(0.0, float(x) - 1e-9), 2) for x in sigma])),
+    )
+    with np.errstate(divide="ignore"):
+        by_velocity = np.min((CURVE_MARGIN * vmax / d1) ** 2, axis=1)
+        by_bending = np.min(CURVE_MARGIN * 0.5 * amax / d2, axis=1)
+        tangential = np.min(CURVE_MARGIN * 0.5 * amax / d1, axis=1)
+    accel = np.minimum(tangential[:-1], tangential[1:])
+    return np.minimum(by_velocity, by_bending), accel

@@ -576,6 +576,43 @@ def test_a_smooth_curve_is_timed_within_the_limits_without_stopping(scale: float
     assert tr.duration < 0.8 * exact.duration
 
 
+# Measured on non_monotonic/8_cylinders (Panda, h=inf, seed 4): the IK waypoints of the
+# 8 cm engage of unstack(object_0, surface_4), 1 cm apart. The arm is near stretched:
+# the last centimetre turns joint 1 by 0.16 rad and joint 4 by 0.29, and joints 2 and
+# 5 start at their limits.
+STRETCHED_LINE = [
+    [0.49154, 1.76280, -1.45287, -1.37647, -2.86482, 2.18604, 2.17106],
+    [0.45920, 1.75049, -1.44929, -1.31488, -2.87185, 2.21497, 2.15427],
+    [0.42531, 1.73834, -1.44441, -1.25044, -2.87887, 2.24522, 2.13710],
+    [0.38873, 1.72672, -1.43848, -1.18113, -2.88570, 2.27771, 2.11933],
+    [0.34982, 1.71712, -1.43152, -1.10743, -2.89167, 2.31224, 2.09970],
+    [0.30293, 1.70835, -1.42403, -1.01931, -2.89676, 2.35326, 2.07881],
+    [0.24452, 1.70207, -1.41663, -0.91008, -2.89730, 2.40376, 2.05503],
+    [0.16930, 1.69857, -1.40812, -0.77028, -2.89730, 2.46780, 2.02569],
+    [0.00731, 1.70049, -1.38393, -0.47569, -2.89730, 2.59868, 1.96023],
+]
+
+
+def test_a_tool_line_that_speeds_up_in_the_joints_is_swept_without_crossing_a_limit() -> None:
+    robot = load_robot("panda")
+    path = [np.array(q) for q in STRETCHED_LINE]
+    vmax, amax = robot.max_velocity, robot.max_acceleration
+    tr = curve_parameterize(path, vmax, amax)
+    # Within the rated limits, and never past a joint's waypoints: the line starts at
+    # two joint limits, which a spline overshooting its waypoints crossed.
+    v, a = _finite_differences(tr)
+    assert np.all(np.abs(v) <= vmax * (1 + 1e-9))
+    assert np.all(np.abs(a) <= amax * 1.05)
+    q = np.array(tr.q)
+    lo, hi = np.min(path, axis=0), np.max(path, axis=0)
+    assert np.all(q >= lo - 1e-9) and np.all(q <= hi + 1e-9)
+    assert all(robot.within_limits(x, 1e-6) for x in q)
+    # Slow only where the joints must be: one speed for the whole line, set by its last
+    # centimetre, took 2.0 s, and stopping at every waypoint 1.46 s.
+    exact = time_parameterize(path, vmax, amax)
+    assert tr.duration < 0.7 * exact.duration
+
+
 # Measured on non_monotonic/8_cylinders (Panda), engages of unstack(object_0, surface_4):
 # (pre_q, q, post_q, the grasp's pitch). The first's straight joint move takes the tool
 # 28 mm off the line to the grasp, with 25 mm between either open finger and the
