@@ -96,6 +96,9 @@ class ReasonerOptions:
     # Spots farther than this (m) from the base are tried last (with the fan on): at
     # 0.87 m a third of the Panda's side-grasp yaws have IK, at 0.93 m 3 in 120.
     comfortable_reach: float = 0.8
+    # When no yaw of a table spot has an IK solution, the spots farther out than it,
+    # less this (m), are tried after the nearer ones (0: in rank order regardless).
+    reach_deferral: float = 0.02
     # For the action about to run (the first of a check): a valid grasp or set-down
     # yaw, found or cached, that the arm needs longer than this to reach (s, a
     # straight rest-to-rest move at the rated limits from where it is) is weighed

@@ -372,7 +372,16 @@ def bind_place(
     # clutter_table/40/problem_12 (Panda, h=inf): a place on the crowded table that found
     # no spot had cost 4300-9300 IK calls (16-33 s), most of them for those names.
     hand_named: Blockage | None = None
-    for spot in spots:
+    base = np.asarray(ctx.base_xy)
+    reach_limit = math.inf  # spots this far out or farther wait (see below)
+    queue = list(spots)
+    deferred: list[np.ndarray] = []
+    while queue or deferred:
+        spot = queue.pop(0) if queue else deferred.pop(0)
+        out = float(np.linalg.norm(spot - base))
+        if queue and out >= reach_limit:
+            deferred.append(spot)
+            continue
         failures, reached = 0, False
         yaws, between = _ordered_yaws(ctx, spot, tool_in_object)
         if kept is not None and float(np.linalg.norm(kept[0] - spot)) < 1e-6:
@@ -423,6 +432,15 @@ def bind_place(
             if hinted is not None and quickest.best_is_hint():
                 return hinted, quickest.best
             return _geometry(ctx, obj, held, quickest.best), quickest.best
+        if failures and not reached and support.slot_pose is None and opts.reach_deferral:
+            # No yaw of this spot had an IK solution: the arm does not reach this far
+            # out with this grasp, over the headings it tried. Spots as far out wait
+            # until the nearer ones are tried. Ranked by open space, a crowded table's
+            # best spots are mostly behind the clutter, near the edge of the reach:
+            # traced on clutter_table/40/problem_12 (Panda, h=inf), set-downs took the
+            # 11th to 46th of 50 spots, all 0.7-0.8 m out, each failed one costing up
+            # to `spot_ik_failures` IK searches.
+            reach_limit = min(reach_limit, out - opts.reach_deferral)
     if hand_named is not None and better(hand_named, best):
         best = hand_named
     for placement, tool, order in skipped:

@@ -678,6 +678,24 @@ def test_a_set_down_in_a_crowd_turns_down_yaws_whose_hand_collides_before_any_ik
     assert quick.ik_calls < slow.ik_calls / 3  # ...for a fraction of the IK (455 vs 1736)
 
 
+def test_spots_as_far_out_as_one_the_arm_does_not_reach_wait_for_the_nearer_ones() -> None:
+    # The same set-down of object_39 on clutter_table/40/problem_12's crowded table: the
+    # best-ranked spots are behind the clutter, where no yaw that keeps the hand clear
+    # has an IK solution. After the first such spot, the spots as far out are tried
+    # only once the nearer ones have been: the same spot is found (0.33 m out) for 30
+    # IK calls instead of 455.
+    request = _recorded_check("crowded_set_down")
+    kept = replace(ReasonerOptions(), quick_move_s=math.inf)
+    in_rank_order = check(request, replace(kept, reach_deferral=0.0))
+    deferring = check(request, kept)
+    for reply in (in_rank_order, deferring):
+        assert reply.failure is None and len(reply.geometry) == 6
+    spot, ranked_spot = deferring.geometry[5].placement, in_rank_order.geometry[5].placement
+    assert spot is not None and ranked_spot is not None
+    assert spot.xyz == pytest.approx(ranked_spot.xyz)
+    assert deferring.ik_calls < in_rank_order.ik_calls / 5
+
+
 def test_a_set_down_on_a_slot_at_the_edge_of_the_reach_tries_the_yaws_between() -> None:
     # A check from non_monotonic/8_cylinders (Panda, h=6, seed 4), written out by the
     # executive after its fifth reset: a perturbation had knocked object_0 off its goal
