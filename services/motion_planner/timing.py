@@ -31,6 +31,12 @@ Vector = NDArray[np.float64]
 
 DEFAULT_DT = 0.01  # s between samples
 
+# Grid points per waypoint interval of `curve_parameterize`'s speed profile, and the
+# share of each bound it uses: the first derivative of the cubic can peak between
+# grid points, by well under 1 % at this spacing.
+CURVE_GRID = 32
+CURVE_MARGIN = 0.98
+
 
 def segment_duration(a: ArrayLike, b: ArrayLike, max_velocity: ArrayLike,
                      max_acceleration: ArrayLike) -> float:
@@ -292,12 +298,6 @@ def curve_parameterize(
     samples[0], samples[-1] = vias[0], vias[-1]
     return Trajectory(t=times, q=[q.tolist() for q in samples])
 
-
-# Grid points per waypoint interval of `curve_parameterize`'s speed profile, and the
-# share of each bound it uses: the first derivative of the cubic can peak between
-# grid points, by well under 1 % at this spacing.
-CURVE_GRID = 32
-CURVE_MARGIN = 0.98
 
 
 def _curve_bounds(

@@ -596,20 +596,17 @@ STRETCHED_LINE = [
 def test_a_tool_line_that_speeds_up_in_the_joints_is_swept_without_crossing_a_limit() -> None:
     robot = load_robot("panda")
     path = [np.array(q) for q in STRETCHED_LINE]
-    vmax, amax = robot.max_velocity, robot.max_acceleration
-    tr = curve_parameterize(path, vmax, amax)
+    tr = curve_parameterize(path, VMAX, AMAX)  # the Panda's rated limits
     # Within the rated limits, and never past a joint's waypoints: the line starts at
     # two joint limits, which a spline overshooting its waypoints crossed.
-    v, a = _finite_differences(tr)
-    assert np.all(np.abs(v) <= vmax * (1 + 1e-9))
-    assert np.all(np.abs(a) <= amax * 1.05)
+    _check_limits_and_ends(tr, path, 1.0, acc_slack=0.05)
     q = np.array(tr.q)
     lo, hi = np.min(path, axis=0), np.max(path, axis=0)
     assert np.all(q >= lo - 1e-9) and np.all(q <= hi + 1e-9)
     assert all(robot.within_limits(x, 1e-6) for x in q)
     # Slow only where the joints must be: one speed for the whole line, set by its last
     # centimetre, took 2.0 s, and stopping at every waypoint 1.46 s.
-    exact = time_parameterize(path, vmax, amax)
+    exact = time_parameterize(path, VMAX, AMAX)
     assert tr.duration < 0.7 * exact.duration
 
 
