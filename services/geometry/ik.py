@@ -105,6 +105,7 @@ class IkSolver:
         self.calls = 0
         self.attempts = 0
         self.iterations = 0
+        self.skipped = 0  # calls answered by the wrist's reach alone (`_wrist_reaches`)
         # How the tool's azimuth about the first joint follows that joint (+1 or -1: the
         # joint's axis points up or down), measured once at home.
         turned = robot.home.copy()
@@ -145,6 +146,15 @@ class IkSolver:
         seed = np.asarray(q_seed, dtype=np.float64)
         if seed.shape != (robot.nq,):
             raise ValueError(f"q_seed: expected {robot.nq} arm joint values, got {seed.shape}")
+        if not self._wrist_reaches(local_target, options):
+            # Every attempt would fail, after drawing its random restart: drawn here too,
+            # the generator moves on as after the full search, so a seeded run takes
+            # the same decisions as it would without this shortcut.
+            self.skipped += 1
+            if options.attempts > 1:
+                for _ in range(options.attempts - 1):
+                    robot.random_q(rng)
+            return None, None
         seed = np.clip(seed, robot.lower, robot.upper)
         rejected: FloatArray | None = None
         for start in self._starts(seed, local_target, rng, options):
@@ -157,6 +167,23 @@ class IkSolver:
             if rejected is None:
                 rejected = q
         return None, rejected
+
+    def _wrist_reaches(self, target: pin.SE3, options: IkOptions) -> bool:
+        """False when the last arm joint, which the tool frame's pose places, would be
+        beyond its reach (RobotModel.wrist_radius). Measured on
+        non_monotonic/8_cylinders (Panda, h=inf, seed 4): side grasps at a slot 0.93 m
+        out, whose yaws mostly have no solution, took 9.5 of the run's 13.6 s of
+        reasoning, each failed yaw costing every restart's descent; the yaws that put
+        the wrist beyond the base are turned away here for the price of one product."""
+        robot = self._robot
+        if robot.wrist_in_tool is None:
+            return True
+        wrist = target.rotation @ robot.wrist_in_tool + target.translation
+        # A solution within the tolerances may put the wrist this much further out.
+        slack = options.position_tolerance + options.rotation_tolerance * float(
+            np.linalg.norm(robot.wrist_in_tool)
+        )
+        return bool(np.linalg.norm(wrist - robot.reach_origin) <= robot.wrist_radius + slack)
 
     def _starts(
         self, seed: FloatArray, target: pin.SE3, rng: np.random.Generator, options: IkOptions

@@ -44,6 +44,12 @@ class RobotModel:
     # targets beyond it are rejected without running IK.
     reach_origin: FloatArray
     reach_radius: float
+    # The same for the last arm joint's origin, which sits on that joint's axis and so
+    # at a fixed place in the tool frame (`wrist_in_tool`): a tool target tells where
+    # it has to be, and no IK can put it beyond `wrist_radius` from `reach_origin`.
+    # None when the tool frame hangs from another joint.
+    wrist_in_tool: FloatArray | None
+    wrist_radius: float
 
     def full_q(self, q_arm: npt.ArrayLike, finger: float) -> FloatArray:
         """The pinocchio configuration with the arm at `q_arm` and both fingers at `finger`."""
@@ -62,14 +68,79 @@ class RobotModel:
         return np.asarray(rng.uniform(self.lower, self.upper), dtype=np.float64)
 
 
-def _reach_bound(model: pin.Model, arm_joint_ids: list[int], tool_frame_id: int) -> float:
+def _chain_bound(model: pin.Model, arm_joint_ids: list[int]) -> float:
     # Triangle inequality over the chain: the first arm joint's origin never moves, so
-    # the sphere around it with the summed link offsets holds every tool position.
-    total = 0.0
-    for jid in arm_joint_ids[1:]:
-        total += float(np.linalg.norm(model.jointPlacements[jid].translation))
-    total += float(np.linalg.norm(model.frames[tool_frame_id].placement.translation))
-    return total
+    # the sphere around it with the summed link offsets holds every position of the
+    # last arm joint's origin.
+    return sum(float(np.linalg.norm(model.jointPlacements[j].translation))
+               for j in arm_joint_ids[1:])
+
+
+# The wrist's farthest reach is searched for by gradient ascent from this many starts;
+# what it finds is widened by the margin, for a maximum it may have fallen short of.
+WRIST_REACH_STARTS = 32
+WRIST_REACH_MARGIN = 0.005  # m
+
+
+def _wrist_bound(model: pin.Model, arm_joint_ids: list[int], lower: FloatArray,
+                 upper: FloatArray, arm_idx_q: tuple[int, ...],
+                 arm_idx_v: tuple[int, ...]) -> float:
+    """How far the last arm joint's origin gets from the first's, within the limits.
+
+    The chain's triangle inequality bounds it for any robot, but loosely: 0.879 m for
+    the Panda, whose arm stretched puts it 0.807 m out, because the elbow's offsets
+    stand at right angles to the links. The distance is smooth in q, its maximum the
+    stretched arm, so projected gradient ascent from a few starts finds it; the
+    margin covers a shortfall, and the chain's bound caps the answer."""
+    data = model.createData()
+    last, first = arm_joint_ids[-1], arm_joint_ids[0]
+    rng = np.random.default_rng(0)
+    q = pin.neutral(model)
+    idx_q, idx_v = list(arm_idx_q), list(arm_idx_v)
+
+    def distance(arm: FloatArray) -> tuple[float, FloatArray]:
+        q[idx_q] = arm
+        pin.computeJointJacobians(model, data, q)
+        d = data.oMi[last].translation - data.oMi[first].translation
+        norm = float(np.linalg.norm(d))
+        jac = pin.getJointJacobian(model, data, last, pin.LOCAL_WORLD_ALIGNED)[:3, idx_v]
+        # The first joint's origin does not move, so only the wrist's motion counts.
+        return norm, (d @ jac) / max(norm, 1e-12)
+
+    best = 0.0
+    for _ in range(WRIST_REACH_STARTS):
+        arm = rng.uniform(lower, upper)
+        step = 0.5
+        value, grad = distance(arm)
+        for _ in range(200):
+            trial = np.clip(arm + step * grad, lower, upper)
+            trial_value, trial_grad = distance(trial)
+            if trial_value > value:
+                arm, value, grad = trial, trial_value, trial_grad
+                step *= 1.5
+            else:
+                step *= 0.5
+                if step < 1e-6:
+                    break
+        best = max(best, value)
+    return min(best + WRIST_REACH_MARGIN, _chain_bound(model, arm_joint_ids))
+
+
+def _reach_bound(model: pin.Model, arm_joint_ids: list[int], tool_frame_id: int) -> float:
+    # The chain's sphere grown by the tool frame's offset from the last joint.
+    return _chain_bound(model, arm_joint_ids) + float(
+        np.linalg.norm(model.frames[tool_frame_id].placement.translation)
+    )
+
+
+def _wrist_in_tool(model: pin.Model, arm_joint_ids: list[int], tool_frame_id: int
+                   ) -> FloatArray | None:
+    frame = model.frames[tool_frame_id]
+    if frame.parentJoint != arm_joint_ids[-1]:
+        return None
+    wrist = np.array(frame.placement.inverse().translation, dtype=np.float64)
+    wrist.setflags(write=False)
+    return wrist
 
 
 _LOAD_LOCK = threading.Lock()
@@ -154,6 +225,8 @@ def _load(name: str) -> RobotModel:
         tool_frame_id=tool_frame_id,
         reach_origin=reach_origin,
         reach_radius=_reach_bound(model, arm_joint_ids, tool_frame_id),
+        wrist_in_tool=_wrist_in_tool(model, arm_joint_ids, tool_frame_id),
+        wrist_radius=_wrist_bound(model, arm_joint_ids, lower, upper, arm_idx_q, arm_idx_v),
     )
 
 

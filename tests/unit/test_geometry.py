@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import NoReturn
 
@@ -482,3 +483,54 @@ def test_the_ik_linear_solve_gives_numpys_answer() -> None:
         a = jac @ jac.T + 1e-3 * np.eye(6)
         b = rng.normal(size=6)
         assert np.array_equal(_solve_linear(a, b), np.linalg.solve(a, b))
+
+
+@pytest.mark.parametrize("name", ["panda", "ur5"])
+def test_the_wrists_reach_holds_every_posture_and_is_near_the_stretched_arm(name: str) -> None:
+    robot = load_robot(name)
+    assert robot.wrist_in_tool is not None
+    model, data = robot.model, robot.model.createData()
+    last = model.getJointId(robot.facts.arm_joints[-1])
+    solver = IkSolver(robot)
+    rng = np.random.default_rng(7)
+    farthest = 0.0
+    for _ in range(3000):
+        q = robot.random_q(rng)
+        pin.forwardKinematics(model, data, robot.full_q(q, 0.0))
+        wrist = data.oMi[last].translation
+        # The wrist is where the tool frame's pose says it is.
+        tool = solver.tool_pose(q)
+        np.testing.assert_allclose(tool.rotation @ robot.wrist_in_tool + tool.translation,
+                                   wrist, atol=1e-9)
+        farthest = max(farthest, float(np.linalg.norm(wrist - robot.reach_origin)))
+    assert farthest <= robot.wrist_radius
+    # Near what random postures reach, and well inside the chain's triangle inequality.
+    assert robot.wrist_radius < farthest + 0.03
+    assert robot.wrist_radius < robot.reach_radius - 0.2
+
+
+def test_yaws_whose_wrist_is_out_of_reach_are_refused_unsolved_and_the_rest_solve_as_before(
+    robot: RobotModel,
+) -> None:
+    # non_monotonic/8_cylinders' outer slot, 0.934 m out, where few yaws have a solution.
+    scene = lone_scene((0.9, -0.25))
+    cylinder = scene.objects[0]
+    assert isinstance(cylinder.geometry, Cylinder)
+    frame = pose_to_se3(cylinder.pose)
+    no_shortcut = dataclasses.replace(robot, wrist_in_tool=None)
+    fast, full = IkSolver(robot), IkSolver(no_shortcut)
+    rng_fast, rng_full = np.random.default_rng(3), np.random.default_rng(3)
+    solved = 0
+    for yaw in grasps.side_grasp_yaws(0.0, 60):
+        target = frame * grasps.tool_in_object(cylinder.geometry, yaw, 0.9)
+        a = fast.solve(target, robot.home, rng_fast)
+        b = full.solve(target, robot.home, rng_full)
+        assert (a is None) == (b is None)
+        if a is not None and b is not None:
+            solved += 1
+            np.testing.assert_array_equal(a, b)
+    assert solved > 0
+    assert fast.skipped > 20  # the yaws that put the wrist beyond the base's side
+    assert fast.attempts < full.attempts
+    # The refused calls drew the restarts a full search draws: the streams still agree.
+    assert rng_fast.uniform() == rng_full.uniform()
