@@ -1,8 +1,9 @@
-"""Running Fast Downward (the driver bundled in the `up-fast-downward` wheel) on PDDL text.
+"""Running Fast Downward (the translator and search bundled in the `up-fast-downward`
+wheel) on PDDL text.
 
 Each call gets its own temporary directory, so concurrent calls never share the
-translator's `output.sas` or the `sas_plan` file. The driver runs in its own process
-group: on timeout the whole group (driver, translator, search binary) is killed.
+translator's `output.sas` or the `sas_plan` file. The search runs in its own process
+group, killed on timeout, as is a translation that runs past it.
 """
 
 from __future__ import annotations
@@ -12,21 +13,23 @@ import functools
 import importlib.util
 import os
 import re
+import resource
 import signal
 import subprocess
-import sys
 import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
 
+from services.task_planner.translator import TranslatorError, warm_translator
+
 # The FF configuration of Fast Downward: greedy best-first on the FF heuristic with
 # FF's helpful actions as preferred operators.
 SEARCH = "lazy_greedy([ff()], preferred=[ff()])"
 
 # A guard for a shared machine; these problems need a few tens of MB.
-MEMORY_LIMIT = "4G"
+MEMORY_BYTES = 4 * 1024**3
 
 # Exit codes, from the bundled driver/returncodes.py (Fast Downward 24.x and later):
 # 10 translate unsolvable, 11 search unsolvable (proved), 12 search gave up without
@@ -99,60 +102,93 @@ def _tail(text: str, lines: int = 15) -> str:
     return "\n".join(text.strip().splitlines()[-lines:])
 
 
+def search_path() -> Path:
+    """The search binary the driver would run (its release build)."""
+    path = driver_path().parent / "builds" / "release" / "bin" / "downward"
+    if not path.is_file():
+        raise DownwardError(f"up-fast-downward has no search binary at {path}")
+    return path
+
+
 def run(domain: str, problem: str, timeout_s: float) -> DownwardResult:
-    """Solve one PDDL problem with the FF configuration within `timeout_s` wall seconds."""
+    """Solve one PDDL problem with the FF configuration within `timeout_s` wall seconds.
+
+    The two components are run as the driver runs them (the translator, then the
+    search binary on its output, each within `MEMORY_BYTES`), without the driver: the
+    translator by the process's warm server (translator.py), the search directly.
+    """
     if not timeout_s > 0:
         raise ValueError(f"timeout_s: must be > 0, got {timeout_s}")
     with tempfile.TemporaryDirectory(prefix="rhtamp-fd-") as tmp:
         work = Path(tmp)
         domain_file, problem_file = work / "domain.pddl", work / "problem.pddl"
-        plan_file = work / "sas_plan"
+        plan_file, sas_file, log = work / "sas_plan", work / "output.sas", work / "translate.log"
         domain_file.write_text(domain)
         problem_file.write_text(problem)
-        cmd = [
-            sys.executable,
-            str(driver_path()),
-            "--plan-file", str(plan_file),
-            "--sas-file", str(work / "output.sas"),
-            "--overall-memory-limit", MEMORY_LIMIT,
-            str(domain_file),
-            str(problem_file),
-            "--search", SEARCH,
-        ]  # fmt: skip
-        # The translator is Python: a fixed hash seed keeps its output, and so the
-        # plan, the same from run to run.
-        env = {**os.environ, "PYTHONHASHSEED": "0"}
         start = time.perf_counter()
+        try:
+            code = warm_translator().translate(
+                work,
+                [str(domain_file), str(problem_file), "--sas-file", str(sas_file)],
+                log,
+                MEMORY_BYTES,
+                timeout_s,
+            )
+        except TranslatorError as exc:
+            raise DownwardError(f"Fast Downward's translator: {exc}") from exc
+        translated = log.read_text(errors="replace") if log.is_file() else ""
+        if code is None:
+            return DownwardResult("timeout", [], time.perf_counter() - start, None, translated, "")
+        if code != 0:
+            if code in TIMEOUT_CODES:
+                return DownwardResult("timeout", [], time.perf_counter() - start, code,
+                                      translated, "")
+            raise DownwardError(
+                f"Fast Downward's translator exited with code {code}:\n{_tail(translated)}"
+            )
+        return _search(work, sas_file, plan_file, start, timeout_s, translated)
+
+
+def _search(
+    work: Path, sas_file: Path, plan_file: Path, start: float, timeout_s: float, translated: str
+) -> DownwardResult:
+    remaining = max(0.05, timeout_s - (time.perf_counter() - start))
+    cmd = [str(search_path()), "--search", SEARCH, "--internal-plan-file", str(plan_file)]
+    with open(sas_file, "rb") as task:
         proc = subprocess.Popen(
             cmd,
             cwd=work,
-            env=env,
-            stdin=subprocess.DEVNULL,
+            stdin=task,
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
             text=True,
             start_new_session=True,
         )
+        # Set from outside: a preexec_fn is not safe in this threaded process. The
+        # search reads its task before it allocates much.
+        with contextlib.suppress(ProcessLookupError, OSError):
+            resource.prlimit(proc.pid, resource.RLIMIT_AS, (MEMORY_BYTES, MEMORY_BYTES))
         try:
-            stdout, stderr = proc.communicate(timeout=timeout_s)
+            stdout, stderr = proc.communicate(timeout=remaining)
         except subprocess.TimeoutExpired:
             _kill_group(proc)
             stdout, stderr = proc.communicate()
-            return DownwardResult("timeout", [], time.perf_counter() - start, None, stdout, stderr)
+            return DownwardResult("timeout", [], time.perf_counter() - start, None,
+                                  translated + stdout, stderr)
         except BaseException:
             _kill_group(proc)
             proc.wait()
             raise
-        elapsed = time.perf_counter() - start
-        code = proc.returncode
-
-        if code in PLAN_FOUND_CODES and plan_file.is_file():
-            plan = parse_plan(plan_file.read_text())
-            return DownwardResult("solved", plan, elapsed, code, stdout, stderr)
-        if code in UNSOLVABLE_CODES:
-            return DownwardResult("unsolvable", [], elapsed, code, stdout, stderr)
-        if code in TIMEOUT_CODES:
-            return DownwardResult("timeout", [], elapsed, code, stdout, stderr)
-        raise DownwardError(
-            f"Fast Downward exited with code {code}:\n{_tail(stdout)}\n{_tail(stderr)}".rstrip()
-        )
+    elapsed = time.perf_counter() - start
+    code = proc.returncode
+    stdout = translated + stdout
+    if code in PLAN_FOUND_CODES and plan_file.is_file():
+        plan = parse_plan(plan_file.read_text())
+        return DownwardResult("solved", plan, elapsed, code, stdout, stderr)
+    if code in UNSOLVABLE_CODES:
+        return DownwardResult("unsolvable", [], elapsed, code, stdout, stderr)
+    if code in TIMEOUT_CODES:
+        return DownwardResult("timeout", [], elapsed, code, stdout, stderr)
+    raise DownwardError(
+        f"Fast Downward exited with code {code}:\n{_tail(stdout)}\n{_tail(stderr)}".rstrip()
+    )

@@ -2,14 +2,19 @@
 
 from __future__ import annotations
 
+import os
 import re
+import subprocess
+import sys
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import pytest
 
 from proto.messages import Action, Fact, PlanReply, PlanRequest
 from services.task_planner import downward, solve
 from services.task_planner.problem import build_problem
+from services.task_planner.translator import WarmTranslator, warm_translator
 
 
 def fact(name: str, *args: str) -> Fact:
@@ -115,7 +120,7 @@ def test_goal_already_true_gives_an_empty_plan() -> None:
 
 
 def test_timeout_is_reported_not_raised() -> None:
-    # No run of the driver (two Python start-ups and a search) finishes in 1 ms.
+    # No translation (the warm server forks, the translator parses) finishes in 1 ms.
     request = clutter_request(10, [("object_1", "object_0")]).model_copy(
         update={"timeout_s": 0.001}
     )
@@ -209,6 +214,56 @@ def test_malformed_pddl_raises_downward_error() -> None:
     problem = build_problem(clutter_request(2, []))
     with pytest.raises(downward.DownwardError, match="exited with code"):
         downward.run(problem.domain.replace("(:action pick", "(:action"), problem.problem, 10.0)
+
+
+@pytest.mark.parametrize("which", ["clutter", "non_monotonic"])
+def test_the_warm_translator_writes_what_fast_downwards_driver_writes(
+    which: str, tmp_path: Path
+) -> None:
+    """The task the search gets is byte for byte the one the driver's own translator
+    process writes, so plans are the driver's (and the same from run to run)."""
+    if which == "clutter":
+        request = clutter_request(12, [("object_1", "object_0"), ("object_3", "object_1")])
+    else:
+        knowledge = [fact("obstructs", f"object_{3 + i}", f"surface_{6 + i}") for i in range(3)]
+        request = six_cylinders(knowledge)
+    problem = build_problem(request)
+    (tmp_path / "domain.pddl").write_text(problem.domain)
+    (tmp_path / "problem.pddl").write_text(problem.problem)
+    files = ["domain.pddl", "problem.pddl"]
+    driver = subprocess.run(
+        [sys.executable, str(downward.driver_path()), "--sas-file", "driver.sas",
+         "--translate", *files],
+        cwd=tmp_path, env={**os.environ, "PYTHONHASHSEED": "0"}, capture_output=True,
+        check=True,
+    )
+    assert driver.returncode == 0
+    for _ in range(2):  # a second task from the same server starts from the same state
+        code = warm_translator().translate(
+            tmp_path, [*files, "--sas-file", "warm.sas"], tmp_path / "warm.log",
+            downward.MEMORY_BYTES, 30.0,
+        )
+        assert code == 0
+        assert (tmp_path / "warm.sas").read_bytes() == (tmp_path / "driver.sas").read_bytes()
+
+
+def test_a_translator_server_that_died_is_started_again(tmp_path: Path) -> None:
+    problem = build_problem(clutter_request(3, [("object_1", "object_0")]))
+    (tmp_path / "domain.pddl").write_text(problem.domain)
+    (tmp_path / "problem.pddl").write_text(problem.problem)
+    args = ["domain.pddl", "problem.pddl", "--sas-file", "out.sas"]
+    translator = WarmTranslator()
+    try:
+        assert translator.translate(tmp_path, args, tmp_path / "log", 2**31, 30.0) == 0
+        server = translator._proc
+        assert server is not None
+        server.kill()
+        server.wait()
+        assert translator.translate(tmp_path, args, tmp_path / "log", 2**31, 30.0) == 0
+        assert translator._proc is not server
+        assert (tmp_path / "out.sas").stat().st_size > 0
+    finally:
+        translator.close()
 
 
 def test_problem_text_uses_pddl_names_and_bookkeeping_atoms() -> None:
