@@ -329,13 +329,23 @@ class Run:
         self.cache.pop(str(failure.action), None)
         self._learn(failure, world, world)
 
+    def _check_failed(self, world: WorldState, checked: CheckReply) -> None:
+        assert checked.failure is not None
+        # An obstructor that an earlier set-down of the window put in the way stands on
+        # one draw of a placement: the re-check draws it again (Knowledge.learn says
+        # why nothing is learned of where it stood).
+        for g in checked.geometry:
+            if g.action.name == "place" and g.object_id in checked.failure.obstructors:
+                self.cache.pop(str(g.action), None)
+        self._learn(checked.failure, _world_at_failure(world, checked), world)
+
     def _learn(
         self, failure: Failure, world: WorldState, now: WorldState | None = None
     ) -> None:
         """Failure causes become predicates; the task is then re-planned (from `now`,
         by default `world`)."""
         now = now or world
-        new = self.kb.learn(failure, world, holding_now=now.held is not None)
+        new = self.kb.learn(failure, world, now)
         self.replans += 1
         if new:
             self._fruitless = 0
@@ -569,7 +579,7 @@ class Run:
                 raise RunFailed("plan exhausted but the goal is not reached")
             checked = self._check(world, window, i)
             if checked.failure is not None:
-                self._learn(checked.failure, _world_at_failure(world, checked), world)
+                self._check_failed(world, checked)
                 plan = None
                 continue
             g = checked.geometry[0]
@@ -604,7 +614,7 @@ class Run:
             plan = self._task_plan(world)
             checked = self._check(world, plan, 0)
             if checked.failure is not None:
-                self._learn(checked.failure, _world_at_failure(world, checked), world)
+                self._check_failed(world, checked)
                 continue
             motions: list[MotionReply] = []
             w = world

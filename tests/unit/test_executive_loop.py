@@ -53,8 +53,9 @@ class ScriptedWorld:
 
     def plan(self, req: PlanRequest) -> PlanReply:
         self.plans.append(req)
-        blocked = {f.args[0] for f in req.init if f.name == "obstructs"}
-        steps = []
+        held = [f.args[0] for f in req.init if f.name == "inHand"]
+        blocked = {f.args[0] for f in req.init if f.name == "obstructs"} - set(held)
+        steps = [Action(name="place", args=[h, "table"]) for h in held]
         for b in sorted(blocked):
             steps += [
                 Action(name="pick", args=[b, "table"]),
@@ -238,6 +239,117 @@ def test_knowledge_tracks_picks_and_breaks_cycles() -> None:
     ]
     kb.executed(_act("pick", "object_1"))  # lifting it ends what it obstructed
     assert kb.facts == []
+
+
+def test_an_obstructor_the_window_moves_is_learned_where_the_window_puts_it() -> None:
+    from proto.messages import HeldObject, WorldState
+    from services.executive.knowledge import Knowledge
+
+    scene = load_scene("non_monotonic/8_cylinders")
+
+    def with_object_5_at(x: float, y: float) -> WorldState:
+        objs = [
+            o.model_copy(update={"pose": Pose(xyz=(x, y, o.pose.xyz[2]))})
+            if o.id == "object_5"
+            else o
+            for o in scene.objects
+        ]
+        return WorldState(scene=scene.model_copy(update={"objects": objs}), q=Q)
+
+    blocked = Failure(
+        action_index=8,
+        action=Action(name="unstack", args=["object_0", "surface_4"]),
+        reason="obstructed",
+        obstructors=["object_5"],
+        target="object_0",
+    )
+    on_slot_1 = with_object_5_at(0.8, -0.1)  # where the window stacks it
+    held = WorldState(
+        scene=scene, q=Q, held=HeldObject(object_id="object_5", grasp=Pose())
+    )
+    # In the hand now: only the slot is to be kept clear; obstructs(object_5, object_0)
+    # would have the planner set object_5 down and lift it again to be rid of it.
+    kb = Knowledge()
+    assert [str(f) for f in kb.learn(blocked, on_slot_1, held)] == [
+        "(leaveClear surface_1 object_0)"
+    ]
+    # Standing there now, it is in the way where it is.
+    assert [str(f) for f in Knowledge().learn(blocked, on_slot_1)] == [
+        "(obstructs object_5 object_0)",
+        "(leaveClear surface_1 object_0)",
+    ]
+    # A spot on the open table is one draw of a placement: nothing is learned of it.
+    assert Knowledge().learn(blocked, with_object_5_at(0.5, 0.4), held) == []
+    # Lifting object_0 ends the slot's reservation, as the domain's unstack does.
+    kb.executed(Action(name="unstack", args=["object_5", "surface_13"]))
+    assert len(kb.facts) == 1
+    kb.executed(Action(name="unstack", args=["object_0", "surface_4"]))
+    assert kb.facts == []
+
+
+class PlacementInTheWay(ScriptedWorld):
+    """object_1's first placement blocks object_0; every later draw does not."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.checks: list[CheckRequest] = []
+
+    def plan(self, req: PlanRequest) -> PlanReply:
+        self.plans.append(req)
+        rest = [_act("place", "object_1"), _act("pick", "object_0")]
+        if any(f.name == "inHand" for f in req.init):
+            return PlanReply(status="solved", plan=rest)
+        return PlanReply(status="solved", plan=[_act("pick", "object_1"), *rest])
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        self.checks.append(req)
+        out: list[ActionGeometry] = []
+        first_draw = len(self.checks) == 1
+        in_the_way = False
+        for i, a in enumerate(req.actions):
+            obj = a.args[0]
+            hint = next((h for h in req.hints if h.action == a), None)
+            if a.name == "place":
+                in_the_way = hint is not None or first_draw
+                spot = (0.6, 0.0, 0.096) if in_the_way else (0.3, 0.3, 0.096)
+                placement: Pose | None = hint.placement if hint else Pose(xyz=spot)
+            else:
+                placement = None
+            if a.name == "pick" and obj == "object_0" and in_the_way:
+                fail = Failure(
+                    action_index=i,
+                    action=a,
+                    reason="obstructed",
+                    obstructors=["object_1"],
+                    target="object_0",
+                )
+                return CheckReply(geometry=out, failure=fail)
+            pose = placement or Pose(xyz=(0.5, 0.0, 0.096))
+            out.append(
+                ActionGeometry(
+                    action=a, object_id=obj, pre_q=Q, q=Q, post_q=Q, grasp=Pose(),
+                    placement=placement, object_pose=pose,
+                )
+            )
+        return CheckReply(geometry=out)
+
+
+def test_a_placement_in_the_way_is_drawn_again_not_learned() -> None:
+    world = PlacementInTheWay()
+    result, events = _run(world, horizon=2)
+    assert result.status == "succeeded"
+    # No set-down and lift again of the object in the hand.
+    assert result.actions == [
+        "pick(object_1, table)",
+        "place(object_1, table)",
+        "pick(object_0, table)",
+    ]
+    assert not any(f.name == "obstructs" for p in world.plans for f in p.init)
+    # The window that failed had reused the first draw; the re-check drew afresh.
+    blocked = [c for c in world.checks if any(h.action.name == "place" for h in c.hints)]
+    assert len(blocked) == 1
+    recheck = world.checks[world.checks.index(blocked[0]) + 1]
+    assert not any(h.action.name == "place" for h in recheck.hints)
 
 
 class NoPathOnce(ScriptedWorld):
