@@ -3,8 +3,15 @@ reasoner and the motion planner, kept true as actions execute."""
 
 from __future__ import annotations
 
+import math
+
 from proto.messages import PLACE_ACTIONS, Action, Fact, Failure, WorldState
+from proto.scene import MovableObject
 from services.executive.state import support_of
+
+# m: an object that the predicted window has not touched stands exactly where it was
+# observed; one it moves is centimetres away at the least.
+MOVED_DISTANCE = 1e-3
 
 
 class Knowledge:
@@ -29,20 +36,19 @@ class Knowledge:
         put the obstructor straight back.
 
         `world` is the predicted state the failing action was checked in; `now` the
-        state the task is re-planned from (by default `world`). An obstructor in the
-        hand now is in the way only where the window sets it down: obstructs(o, target)
-        would have the planner set o down and pick it up again only to be rid of the
-        fact (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
-        surface_13) straight after unstack(object_5, surface_13)); on a slot,
-        leaveClear says all of it, and a spot on an open surface is a sampled placement,
-        drawn again instead (the loop drops its binding). One that the window moves
-        later still gets obstructs(o, target), which has the planner move o before the
-        target: measured on the 30 non_monotonic/8_cylinders trials (Panda), leaving it
-        out as well had the planner try orders in which the target goes first, and
-        fail more checks (`changing_nm8_panda_rerun10`)."""
+        state the task is re-planned from (by default `world`). An obstructor that the
+        window's earlier actions move (it is in the hand now, or stands elsewhere) is
+        in the way only where the window puts it: on a slot, leaveClear says all of it;
+        obstructs(o, target) would be false of where o is now, and with o in the hand
+        it has the planner set o down and pick it up again only to be rid of the fact
+        (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
+        surface_13) straight after unstack(object_5, surface_13)). A spot on an open
+        surface is a sampled placement: its binding is drawn again instead (the loop
+        drops it), and nothing is learned of it."""
         now = now or world
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
+        objects_now = {o.id: o for o in now.scene.objects}
         slots = {sl.id for s in world.scene.surfaces for sl in s.slots}
         surfaces = {s.id for s in world.scene.surfaces}
         open_surface = failure.target in surfaces and failure.target not in slots
@@ -69,8 +75,8 @@ class Knowledge:
         for o in failure.obstructors:
             if o == failure.target:
                 continue
-            in_hand = now.held is not None and now.held.object_id == o
-            facts = [] if in_hand else [Fact(name="obstructs", args=[o, failure.target])]
+            moved = _moved(o, objects, objects_now, now)
+            facts = [] if moved else [Fact(name="obstructs", args=[o, failure.target])]
             where = support_of(world.scene, objects[o].pose) if o in objects else None
             if failure.target in objects and where in slots:
                 facts.append(Fact(name="leaveClear", args=[str(where), failure.target]))
@@ -111,6 +117,18 @@ class Knowledge:
                     or (f.name == "leaveClear" and f.args[1] == moved)
                 )
             }
+
+
+def _moved(
+    o: str, then: dict[str, MovableObject], now: dict[str, MovableObject], state: WorldState
+) -> bool:
+    """Whether obstructor `o` is elsewhere in `state` (objects `now`) than where the
+    check saw it (objects `then`)."""
+    if state.held is not None and state.held.object_id == o:
+        return True
+    if o not in then or o not in now:
+        return False
+    return math.dist(then[o].pose.xyz, now[o].pose.xyz) > MOVED_DISTANCE
 
 
 def _reaches(edges: dict[str, set[str]], start: str, goal: str) -> bool:
