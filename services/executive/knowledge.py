@@ -44,7 +44,11 @@ class Knowledge:
         (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
         surface_13) straight after unstack(object_5, surface_13)). A spot on an open
         surface is a sampled placement: its binding is drawn again instead (the loop
-        drops it), and nothing is learned of it."""
+        drops it), and nothing is learned of it. Measured on the 30
+        non_monotonic/8_cylinders trials (Panda): learning obstructs(o, target) still
+        for an obstructor that the window moves but that is not in the hand now, 24
+        of 30 succeeded, the rest at dead ends (`changing_nm8_panda_rerun11`); as
+        here, 30 of 30 (`rerun10`)."""
         now = now or world
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
