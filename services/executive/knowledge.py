@@ -37,18 +37,17 @@ class Knowledge:
 
         `world` is the predicted state the failing action was checked in; `now` the
         state the task is re-planned from (by default `world`). An obstructor that the
-        window's earlier actions move (it is in the hand now, or stands elsewhere) is
-        in the way only where the window puts it: on a slot, leaveClear says all of it;
-        obstructs(o, target) would be false of where o is now, and with o in the hand
-        it has the planner set o down and pick it up again only to be rid of the fact
-        (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
-        surface_13) straight after unstack(object_5, surface_13)). A spot on an open
-        surface is a sampled placement: its binding is drawn again instead (the loop
-        drops it), and nothing is learned of it. Measured on the 30
-        non_monotonic/8_cylinders trials (Panda): learning obstructs(o, target) still
-        for an obstructor that the window moves but that is not in the hand now, 24
-        of 30 succeeded, the rest at dead ends (`changing_nm8_panda_rerun11`); as
-        here, 30 of 30 (`rerun10`)."""
+        window's earlier actions move onto a slot (it is in the hand now, or stands
+        elsewhere) and that blocks an object there gets leaveClear alone: that says all
+        of it, and obstructs(o, target) would be false of where o is now; with o in the
+        hand it had the planner set o down and pick it up again only to be rid of the
+        fact (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
+        surface_13) straight after unstack(object_5, surface_13)). Where nothing else
+        would say it (a set-down it blocks, or o on a table spot, whose binding the
+        loop draws again), obstructs(o, target) is learned as before: measured, leaving
+        it out there too let the planner set the same object down on the same slot
+        again and again, and runs ended at dead ends (non_monotonic/6_cylinders, Panda,
+        seed 2, 4 of 6 cells; `changing_nm8_panda_rerun11`, 6 of 30)."""
         now = now or world
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
@@ -79,11 +78,12 @@ class Knowledge:
         for o in failure.obstructors:
             if o == failure.target:
                 continue
-            moved = _moved(o, objects, objects_now, now)
-            facts = [] if moved else [Fact(name="obstructs", args=[o, failure.target])]
             where = support_of(world.scene, objects[o].pose) if o in objects else None
+            facts = []
             if failure.target in objects and where in slots:
                 facts.append(Fact(name="leaveClear", args=[str(where), failure.target]))
+            if not (facts and _moved(o, objects, objects_now, now)):
+                facts.insert(0, Fact(name="obstructs", args=[o, failure.target]))
             for f in facts:
                 if str(f) not in self._facts:
                     self._facts[str(f)] = f

@@ -278,8 +278,21 @@ def test_an_obstructor_the_window_moves_is_learned_where_the_window_puts_it() ->
         "(obstructs object_5 object_0)",
         "(leaveClear surface_1 object_0)",
     ]
-    # A spot on the open table is one draw of a placement: nothing is learned of it.
-    assert Knowledge().learn(blocked, with_object_5_at(0.5, 0.4), held) == []
+    # Where nothing else would say it, obstructs is learned as before: a table spot
+    # (whose binding the loop draws again), or a set-down onto a slot that it blocks.
+    assert [str(f) for f in Knowledge().learn(blocked, with_object_5_at(0.5, 0.4), held)] == [
+        "(obstructs object_5 object_0)"
+    ]
+    set_down = Failure(
+        action_index=3,
+        action=Action(name="stack", args=["object_0", "surface_8"]),
+        reason="no_placement",
+        obstructors=["object_5"],
+        target="surface_8",
+    )
+    assert [str(f) for f in Knowledge().learn(set_down, on_slot_1, held)] == [
+        "(obstructs object_5 surface_8)"
+    ]
     # Lifting object_0 ends the slot's reservation, as the domain's unstack does.
     kb.executed(Action(name="unstack", args=["object_5", "surface_13"]))
     assert len(kb.facts) == 1
@@ -334,17 +347,15 @@ class PlacementInTheWay(ScriptedWorld):
         return CheckReply(geometry=out)
 
 
-def test_a_placement_in_the_way_is_drawn_again_not_learned() -> None:
+def test_a_placement_in_the_way_is_drawn_again() -> None:
     world = PlacementInTheWay()
     result, events = _run(world, horizon=2)
     assert result.status == "succeeded"
-    # No set-down and lift again of the object in the hand.
     assert result.actions == [
         "pick(object_1, table)",
         "place(object_1, table)",
         "pick(object_0, table)",
     ]
-    assert not any(f.name == "obstructs" for p in world.plans for f in p.init)
     # The window that failed had reused the first draw; the re-check drew afresh.
     blocked = [c for c in world.checks if any(h.action.name == "place" for h in c.hints)]
     assert len(blocked) == 1
