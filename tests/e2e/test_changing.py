@@ -1,6 +1,6 @@
 """A changing world, end to end through `rhtamp solve`: perturbations detected and
 re-planned, noise tolerated, failed grasps retried, seeded runs repeated, and the
-Non-Monotonic problem solved by moving the reds away and back."""
+Non-Monotonic problem solved with the reds out of the blues' way and at their goals after them."""
 
 from __future__ import annotations
 
@@ -71,18 +71,29 @@ def test_same_seed_same_perturbations_and_actions(tmp_path: Path) -> None:
     assert pa == pb and pa
 
 
-def test_non_monotonic_6_moves_the_reds_away_and_back(tmp_path: Path) -> None:
+def test_non_monotonic_6_moves_the_reds_away_and_brings_them_back_after_the_blues(
+    tmp_path: Path,
+) -> None:
+    """The paper's section 6.1.2: each red stands on a blue's goal slot, and a red on
+    its own goal slot blocks that blue's pick; so each red leaves before its blue is
+    set down, and reaches its goal only once the blue has been lifted. One of each
+    pair waits on the table on the way (which one is the planner's choice: either
+    takes 6 moves)."""
     out, _ = _solve(tmp_path, "non_monotonic/6_cylinders", "--horizon", "4")
     assert out["status"] == "succeeded", out["message"]
     actions: list[str] = out["actions"]
-    goal = {"object_3": "surface_0", "object_4": "surface_1", "object_5": "surface_2"}
-    for red, slot in goal.items():
-        away = [i for i, a in enumerate(actions) if a == f"place({red}, table)"]
-        back = [i for i, a in enumerate(actions) if a == f"stack({red}, {slot})"]
-        assert away and back and away[0] < back[-1], (red, actions)
-    for blue, slot in {
-        "object_0": "surface_6",
-        "object_1": "surface_7",
-        "object_2": "surface_8",
-    }.items():
-        assert f"stack({blue}, {slot})" in actions
+    assert len(actions) == 18, actions
+    # (red, its start, its goal), (blue, its start, its goal)
+    pairs = [
+        (("object_3", "surface_9", "surface_0"), ("object_0", "surface_3", "surface_6")),
+        (("object_4", "surface_10", "surface_1"), ("object_1", "surface_4", "surface_7")),
+        (("object_5", "surface_11", "surface_2"), ("object_2", "surface_5", "surface_8")),
+    ]
+    for (red, red_start, red_goal), (blue, blue_start, blue_goal) in pairs:
+        red_away = actions.index(f"unstack({red}, {red_start})")
+        red_home = actions.index(f"stack({red}, {red_goal})")
+        blue_lifted = actions.index(f"unstack({blue}, {blue_start})")
+        blue_home = actions.index(f"stack({blue}, {blue_goal})")
+        assert red_away < blue_home and blue_lifted < red_home, (red, blue, actions)
+        waits = [f"place({o}, table)" in actions for o in (red, blue)]
+        assert any(waits), (red, blue, actions)
