@@ -52,6 +52,7 @@ class Knowledge:
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
         objects_now = {o.id: o for o in now.scene.objects}
+        held_now = now.held.object_id if now.held is not None else None
         slots = {sl.id for s in world.scene.surfaces for sl in s.slots}
         surfaces = {s.id for s in world.scene.surfaces}
         open_surface = failure.target in surfaces and failure.target not in slots
@@ -82,7 +83,7 @@ class Knowledge:
             facts = []
             if failure.target in objects and where in slots:
                 facts.append(Fact(name="leaveClear", args=[str(where), failure.target]))
-            if not (facts and _moved(o, objects, objects_now, now)):
+            if not (facts and (o == held_now or _moved(objects.get(o), objects_now.get(o)))):
                 facts.insert(0, Fact(name="obstructs", args=[o, failure.target]))
             for f in facts:
                 if str(f) not in self._facts:
@@ -123,16 +124,11 @@ class Knowledge:
             }
 
 
-def _moved(
-    o: str, then: dict[str, MovableObject], now: dict[str, MovableObject], state: WorldState
-) -> bool:
-    """Whether obstructor `o` is elsewhere in `state` (objects `now`) than where the
-    check saw it (objects `then`)."""
-    if state.held is not None and state.held.object_id == o:
-        return True
-    if o not in then or o not in now:
+def _moved(then: MovableObject | None, now: MovableObject | None) -> bool:
+    """Whether an object stands elsewhere `now` than where the check saw it `then`."""
+    if then is None or now is None:
         return False
-    return math.dist(then[o].pose.xyz, now[o].pose.xyz) > MOVED_DISTANCE
+    return math.dist(then.pose.xyz, now.pose.xyz) > MOVED_DISTANCE
 
 
 def _reaches(edges: dict[str, set[str]], start: str, goal: str) -> bool:

@@ -331,9 +331,8 @@ class Run:
 
     def _check_failed(self, world: WorldState, checked: CheckReply) -> None:
         assert checked.failure is not None
-        # An obstructor that an earlier set-down of the window put in the way stands on
-        # one draw of a placement: the re-check draws it again (Knowledge.learn says
-        # why nothing is learned of where it stood).
+        # An obstructor that an earlier set-down of the window put on a table spot
+        # stands on one draw of a placement: the re-check draws it again.
         for g in checked.geometry:
             if g.action.name == "place" and g.object_id in checked.failure.obstructors:
                 self.cache.pop(str(g.action), None)

@@ -41,6 +41,22 @@ def _act(name: str, obj: str) -> Action:
     return Action(name=name, args=[obj, "table"])
 
 
+def _object_1_in_the_way(i: int, a: Action, geometry: list[ActionGeometry]) -> CheckReply:
+    """A scripted check's answer: object_1 obstructs the pick of object_0 at `a`."""
+    fail = Failure(
+        action_index=i, action=a, reason="obstructed", obstructors=["object_1"], target="object_0"
+    )
+    return CheckReply(geometry=geometry, failure=fail)
+
+
+def _bound(a: Action, placement: Pose | None, object_pose: Pose) -> ActionGeometry:
+    """A scripted binding of `a` with every configuration at Q."""
+    return ActionGeometry(
+        action=a, object_id=a.args[0], pre_q=Q, q=Q, post_q=Q, grasp=Pose(),
+        placement=placement, object_pose=object_pose,
+    )
+
+
 class ScriptedWorld:
     """object_1 blocks object_0 until it is moved; `bump` moves object_5 once."""
 
@@ -71,29 +87,11 @@ class ScriptedWorld:
         for i, a in enumerate(req.actions):
             obj = a.args[0]
             if a.name == "pick" and obj == "object_0" and poses["object_1"].xyz[0] > 0.5:
-                fail = Failure(
-                    action_index=i,
-                    action=a,
-                    reason="obstructed",
-                    obstructors=["object_1"],
-                    target="object_0",
-                )
-                return CheckReply(geometry=out, failure=fail)
+                return _object_1_in_the_way(i, a, out)
             placement = Pose(xyz=(0.3, 0.3, 0.096)) if a.name == "place" else None
             if placement:
                 poses[obj] = placement
-            out.append(
-                ActionGeometry(
-                    action=a,
-                    object_id=obj,
-                    pre_q=Q,
-                    q=Q,
-                    post_q=Q,
-                    grasp=Pose(),
-                    placement=placement,
-                    object_pose=poses[obj],
-                )
-            )
+            out.append(_bound(a, placement, poses[obj]))
         return CheckReply(geometry=out)
 
     def motion(self, req: MotionRequest) -> MotionReply:
@@ -320,7 +318,6 @@ class PlacementInTheWay(ScriptedWorld):
         first_draw = len(self.checks) == 1
         in_the_way = False
         for i, a in enumerate(req.actions):
-            obj = a.args[0]
             hint = next((h for h in req.hints if h.action == a), None)
             if a.name == "place":
                 in_the_way = hint is not None or first_draw
@@ -328,22 +325,9 @@ class PlacementInTheWay(ScriptedWorld):
                 placement: Pose | None = hint.placement if hint else Pose(xyz=spot)
             else:
                 placement = None
-            if a.name == "pick" and obj == "object_0" and in_the_way:
-                fail = Failure(
-                    action_index=i,
-                    action=a,
-                    reason="obstructed",
-                    obstructors=["object_1"],
-                    target="object_0",
-                )
-                return CheckReply(geometry=out, failure=fail)
-            pose = placement or Pose(xyz=(0.5, 0.0, 0.096))
-            out.append(
-                ActionGeometry(
-                    action=a, object_id=obj, pre_q=Q, q=Q, post_q=Q, grasp=Pose(),
-                    placement=placement, object_pose=pose,
-                )
-            )
+            if a.name == "pick" and a.args[0] == "object_0" and in_the_way:
+                return _object_1_in_the_way(i, a, out)
+            out.append(_bound(a, placement, placement or Pose(xyz=(0.5, 0.0, 0.096))))
         return CheckReply(geometry=out)
 
 
