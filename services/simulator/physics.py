@@ -91,6 +91,9 @@ class PhysicsParams:
     gripper_still_s: float = 0.05
     gripper_still_speed: float = 5e-3
     gripper_max_s: float = 1.0
+    # Letting go, the arm waits only until each pad is this far (m) off the object;
+    # the hand opens the rest of its stroke during the retreat.
+    release_gap: float = 0.005
 
     # Objects fall from their scenario pose (a millimetre above the table) and come to
     # rest; and after each action the world runs on briefly with the arm holding still,

@@ -53,6 +53,8 @@ class SimWorld:
         self._lying: set[str] = set()
         self._roll_check_every = max(1, round(physics.roll_check_s / physics.dt))
         self._gripper_closed = False
+        # The fingers' ramped target while the hand opens beside the arm's motion.
+        self._opening: float | None = None
         self._closed = False
         self._p = BulletClient(connection_mode=pybullet.DIRECT)
         try:
@@ -269,6 +271,7 @@ class SimWorld:
             # The target for this step and the mean velocity to the next one: the
             # feedforward carries the arm along, the position term corrects drift.
             self._command_arm(here, (there - here) / dt)
+            self._advance_opening()
             self._step()
         self._arm_target = traj.q[-1].copy()
         self._command_arm(self._arm_target, np.zeros(len(self._arm)))
@@ -333,6 +336,12 @@ class SimWorld:
             self._p.changeDynamics(self._robot, finger, frictionAnchor=int(on))
 
     def _open_gripper(self, released: str | None = None) -> int:
+        """Open the hand; the steps spent.
+
+        Letting go of `released`, it waits only until each pad has backed off the
+        object by `PhysicsParams.release_gap`: the rest of the stroke is left to
+        `_advance_opening`, during the retreat, as a real hand's opening runs beside
+        the arm's motion. Either way the hand is fully open before the next action."""
         ph = self.physics
         self._gripper_closed = False
         self._solve_for_holding(False)
@@ -345,17 +354,48 @@ class SimWorld:
         target = self.robot_facts.finger_open
         limit = self._steps_for(ph.gripper_max_s)
         pos, _ = self._finger_state()
+        clear = [min(target, x + ph.release_gap) for x in pos] if released else None
         # A ramped target opens at the hand's speed instead of snapping open.
-        ramp = min(pos)
-        step = ph.finger_speed * ph.dt
+        self._opening = min(pos)
         for k in range(1, limit + 1):
-            ramp = min(target, ramp + step) if ramp < target else max(target, ramp - step)
-            self._command_fingers_to(ramp)
+            self._advance_opening()
             self._step()
             pos, _ = self._finger_state()
-            if ramp == target and all(abs(x - target) < 1e-4 for x in pos):
+            if clear is not None and all(x >= c for x, c in zip(pos, clear, strict=True)):
                 return k
+            if self._opening is None and all(abs(x - target) < 1e-4 for x in pos):
+                return k
+        self._opening = None
         return limit + (self._unlock_fingers(released, target) if released else 0)
+
+    def _advance_opening(self) -> None:
+        """One step of an opening under way: the fingers' target moves on at the hand's
+        speed, and the opening ends once it reaches fully open."""
+        if self._opening is None:
+            return
+        target = self.robot_facts.finger_open
+        step = self.physics.finger_speed * self.physics.dt
+        ramp = self._opening
+        ramp = min(target, ramp + step) if ramp < target else max(target, ramp - step)
+        self._command_fingers_to(ramp)
+        self._opening = None if ramp == target else ramp
+
+    def _finish_opening(self) -> int:
+        """Steps until an opening left running by the retreat is done."""
+        if self._gripper_closed:
+            return 0
+        steps = 0
+        target = self.robot_facts.finger_open
+        limit = self._steps_for(self.physics.gripper_max_s)
+        while steps < limit and (
+            self._opening is not None
+            or not all(abs(x - target) < 1e-4 for x in self._finger_state()[0])
+        ):
+            self._advance_opening()
+            self._step()
+            steps += 1
+        self._opening = None
+        return steps
 
     def _drop_pad_contacts(self, released: str) -> None:
         """Starts the pads' contacts with the object being let go afresh (one step
@@ -408,7 +448,11 @@ class SimWorld:
     # ------------------------------------------------------------------ actions
 
     def execute(self, request: ExecuteRequest) -> ExecuteReply:
-        """Run one action: approach, engage, close or open the hand, retreat, rest."""
+        """Run one action: approach, engage, close or open the hand, retreat, rest.
+
+        The reply's duration is the robot's: its motions and the hand's closing, and of
+        an opening only the part before the pads clear what they let go of (the rest
+        runs during the retreat); the rest after it is not counted."""
         if request.object_id not in self._objects:
             raise ValueError(f"object_id: unknown object {request.object_id!r}")
         start: Sequence[float] = self.q()
@@ -432,7 +476,7 @@ class SimWorld:
             steps += self._close_gripper(self._objects[request.object_id] if fails else None)
         else:
             steps += self._open_gripper(released=request.object_id)
-        steps += self._follow(retreat)
+        steps += self._follow(retreat) + self._finish_opening()
         for _ in range(self._steps_for(self.physics.hold_s)):
             self._step()
         held = self.holding()

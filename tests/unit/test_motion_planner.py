@@ -27,6 +27,7 @@ from services.motion_planner import (
     time_parameterize,
 )
 from services.motion_planner.clearance import CARRY_CLEARANCE, CarryClearance
+from services.motion_planner.core import MAX_CARRY_TILT
 from services.motion_planner.overhead import over_the_top
 from services.motion_planner.rrt import plan_path
 from services.motion_planner.smoothing import (
@@ -673,3 +674,46 @@ def test_an_engage_that_strays_in_joint_space_follows_the_tool_line(case: str) -
     v, a = _finite_differences(reply.engage)
     assert np.all(np.abs(v) <= robot.max_velocity * (1 + 1e-9))
     assert np.all(np.abs(a) <= robot.max_acceleration * (1 + 0.05))
+
+
+def test_a_carry_over_a_wall_keeps_moving_through_its_corners_and_stays_upright() -> None:
+    # Carries are blended as empty-hand approaches are: the corners of the path over
+    # the wall (up, across, down) are cut at speed instead of stopped at, and every
+    # sample stays clear with the can in the hand and within the carry's tilt.
+    robot = load_robot("panda")
+    scene = _wall_scene()
+    empty = CollisionWorld(robot, WorldState(scene=scene, q=list(robot.home)))
+    ik = IkSolver(robot)
+    rng = np.random.default_rng(0)
+    yaw = 3 * math.pi / 4
+    grasp = se3_to_pose(grasps.tool_in_object(Cylinder(radius=0.015, height=0.2), yaw).inverse())
+    held = HeldObject(object_id="can", grasp=grasp)
+    picked = _side_grasp_q(empty, ik, (0.5, -0.2))
+    start = ik.solve(grasps.lifted(ik.tool_pose(picked)), picked, rng, LOCAL_OPTIONS)
+    q = _side_grasp_q(empty, ik, (0.5, 0.2))
+    pre = ik.solve(grasps.lifted(ik.tool_pose(q)), q, rng, LOCAL_OPTIONS)
+    post = ik.solve(grasps.backed_off(ik.tool_pose(q), 0.08), q, rng, LOCAL_OPTIONS)
+    assert start is not None and pre is not None and post is not None
+    place = ActionGeometry(
+        action=Action(name="place", args=["can", "table"]), object_id="can",
+        pre_q=list(pre), q=list(q), post_q=list(post), grasp=grasp,
+        placement=Pose(xyz=(0.5, 0.2, 0.096)), object_pose=scene.object("can").pose,
+    )
+    state = WorldState(scene=scene, q=list(start), held=held)
+    reply, stats = plan_motion_with_stats(MotionRequest(state=state, geometry=place, seed=0))
+    assert reply.status == "ok", reply.failure
+    assert reply.approach is not None
+    assert stats.approach_status == "overhead"  # a path with corners
+    carry = CollisionWorld(robot, state)
+    axis = pose_to_se3(grasp).rotation[:, 2]
+    for sample in reply.approach.q:
+        qs = np.array(sample)
+        assert carry.is_valid(qs)
+        tilt = math.acos(min(1.0, float(ik.tool_pose(qs).rotation[2] @ axis)))
+        assert tilt <= MAX_CARRY_TILT + 1e-9
+    v, _ = _finite_differences(reply.approach)
+    speed = np.linalg.norm(v, axis=1)
+    # Once up to speed, the arm never comes to rest until it slows for the end (the
+    # exact law stops at every corner, down to ~0.05 rad/s at its nearest samples).
+    fast = np.flatnonzero(speed > 0.5 * speed.max())
+    assert speed[fast[0] : fast[-1] + 1].min() > 0.3 * speed.max()

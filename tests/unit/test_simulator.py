@@ -249,14 +249,8 @@ def test_finger_grasp_lifts_the_cylinder_and_open_releases_it(sim: Simulator) ->
     assert np.linalg.norm(np.subtract(carried.grasp.xyz, obs.grasp.xyz)) < 2e-3
 
     # Set it down, open, back off: released, standing near where it was.
-    reply = sim.execute(
-        request(
-            "g",
-            "open",
-            engage=smooth([q_lift, q_grasp], speed=0.3),
-            retreat=smooth([q_grasp, q_pre], speed=0.3),
-        )
-    )
+    down, back = smooth([q_lift, q_grasp], speed=0.3), smooth([q_grasp, q_pre], speed=0.3)
+    reply = sim.execute(request("g", "open", engage=down, retreat=back))
     obs = sim.observe(RunRef(run_id="g"))
     assert reply.holding is None and obs.holding is None and obs.grasp is None
     placed = obs.objects["cyl"]
@@ -264,6 +258,13 @@ def test_finger_grasp_lifts_the_cylinder_and_open_releases_it(sim: Simulator) ->
     assert max(abs(placed.rpy[0]), abs(placed.rpy[1])) < 0.02
     assert np.linalg.norm(np.subtract(placed.xyz[:2], start.xyz[:2])) < 5e-3
     assert sim.world("g").fingers() == pytest.approx([PANDA.finger_open] * 2, abs=1e-3)
+    # The arm waited only for the pads to clear the cylinder (release_gap of the
+    # stroke) and the hand opened the rest of the way while it backed off.
+    ph = sim.world("g").physics
+    stroke_s = (PANDA.finger_open - 0.015) / ph.finger_speed
+    gap_s = ph.release_gap / ph.finger_speed
+    arm_s = down.t[-1] + back.t[-1]
+    assert arm_s + gap_s - 0.01 <= reply.duration_s < arm_s + stroke_s - 0.5 * (stroke_s - gap_s)
 
 
 def test_pads_shut_on_a_released_object_are_freed_without_dragging_it(sim: Simulator) -> None:
