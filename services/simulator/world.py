@@ -452,7 +452,8 @@ class SimWorld:
 
         The reply's duration is the robot's: its motions and the hand's closing, and of
         an opening only the part before the pads clear what they let go of (the rest
-        runs during the retreat); the rest after it is not counted."""
+        runs during the retreat, and is counted only where it outlasts it); the pause
+        at the end, for the world to come to rest, is not counted."""
         if request.object_id not in self._objects:
             raise ValueError(f"object_id: unknown object {request.object_id!r}")
         start: Sequence[float] = self.q()
