@@ -7,6 +7,7 @@ import threading
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+import coal
 import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
@@ -158,6 +159,22 @@ def load_robot(name: str = "panda") -> RobotModel:
         return _load(name)
 
 
+def _as_physics_collides(geometry: coal.CollisionGeometry) -> coal.CollisionGeometry:
+    """A link's mesh as its convex hull, which is how PyBullet collides a moving link.
+
+    The planned robot must be the simulated one. On its mesh, coal had the UR5's upper
+    arm 1.9 cm clear of a cylinder that PyBullet's arm knocked over
+    (clutter_table/35/problem_3, h=2): the hull of a tube between two wider joint
+    housings spans the waist, by up to 3.7 cm on the upper arm and 3.4 cm on the
+    forearm (sampled on the hull's surface). The Panda's collision meshes are convex
+    already. A real arm lies inside its hull, so the check only gets more cautious.
+    """
+    if not isinstance(geometry, coal.BVHModelBase):
+        return geometry
+    points = [np.asarray(p, dtype=np.float64) for p in np.asarray(geometry.vertices())]
+    return coal.Convex.convexHull(points, False, "")
+
+
 @functools.cache
 def _load(name: str) -> RobotModel:
     # Keyed on the name alone, so load_robot() and load_robot("panda") share one model.
@@ -167,6 +184,8 @@ def _load(name: str) -> RobotModel:
     model, collision_model, _visual = pin.buildModelsFromUrdf(
         str(urdf), package_dirs=[str(robots_share_dir())]
     )
+    for go in collision_model.geometryObjects:
+        go.geometry = _as_physics_collides(go.geometry)
     collision_model.addAllCollisionPairs()
     pin.removeCollisionPairs(model, collision_model, str(srdf))
 

@@ -369,3 +369,33 @@ def test_finger_grasp_lifts_the_cylinder_and_open_releases_it(
 def translation_of(pose: pin.SE3, offset: tuple[float, float, float]) -> pin.SE3:
     """`pose` moved by `offset` in the world frame."""
     return pin.SE3(pose.rotation, pose.translation + np.array(offset))
+
+
+def test_the_planner_collides_a_link_as_pybullet_does_by_its_meshs_hull(
+    robot: RobotModel,
+) -> None:
+    # clutter_table/35/problem_3 (h=2): on its mesh the upper arm was 1.9 cm clear of
+    # a cylinder here, and PyBullet's arm, which collides the mesh's convex hull,
+    # knocked it over.
+    q = np.array([-0.019, -0.621, 0.587, 0.02, -1.396, -1.598])
+    cyl = MovableObject(
+        id="cyl", geometry=Cylinder(radius=0.015, height=0.2), pose=Pose(xyz=(0.264, 0.178, 0.095))
+    )
+    scene = lone_cylinder_scene().model_copy(update={"objects": [cyl]})
+    world = CollisionWorld(robot, home_state(scene), margin=0.0)
+    assert world.collisions(q) == {"cyl"}
+    assert world.is_valid(np.array(UR5.home))  # the hulls do not meet at home
+
+    client = BulletClient(connection_mode=pybullet.DIRECT)
+    try:
+        arm = client.loadURDF(str(pybullet_urdf(UR5)), useFixedBase=True)
+        count = client.getNumJoints(arm)
+        joints = {client.getJointInfo(arm, j)[1].decode(): j for j in range(count)}
+        for name, value in zip(UR5.arm_joints, q, strict=True):
+            client.resetJointState(arm, joints[name], float(value))
+        shape = client.createCollisionShape(pybullet.GEOM_CYLINDER, radius=0.015, height=0.2)
+        body = client.createMultiBody(0, shape, basePosition=[0.264, 0.178, 0.095])
+        closest = client.getClosestPoints(arm, body, 0.05)
+        assert min(c[8] for c in closest) < 0.0  # the physics' arm is in it too
+    finally:
+        client.disconnect()
