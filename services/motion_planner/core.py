@@ -209,8 +209,6 @@ class _ActionPlanner:
         self.approach_waypoints = 0
         self.rrt_s = 0.0
         self._ik_solver: IkSolver | None = None
-        # The segment, with its room around a carry, that the approach was found in.
-        self._found_in: _Segment | None = None
 
     # ------------------------------------------------------------------ plan
 
@@ -261,7 +259,7 @@ class _ActionPlanner:
                 hint=" (is the held object still touching its support?)" if state.held else "",
             ), "invalid_start"
 
-        outcome = self._approach(approach)
+        outcome, found_in = self._approach(approach)
         if outcome.path is None:
             obstructors = self._obstructors_along(approach, self.start, self.pre)
             return self._fail(
@@ -274,7 +272,7 @@ class _ActionPlanner:
 
         reply = MotionReply(
             status="ok",
-            approach=self._timed_approach(self._found_in or approach, outcome.path),
+            approach=self._timed_approach(found_in, outcome.path),
             engage=straight["engage"],
             retreat=straight["retreat"],
         )
@@ -406,7 +404,9 @@ class _ActionPlanner:
             return None
         return np.asarray(pose_to_se3(held.grasp).rotation[:, 2], dtype=np.float64)
 
-    def _approach(self, seg: _Segment) -> rrt.PlanOutcome:
+    def _approach(self, seg: _Segment) -> tuple[rrt.PlanOutcome, _Segment]:
+        """The search's outcome, and the segment it was found in (its blend must keep
+        the same room around a carry)."""
         cost = partial(
             segment_duration,
             max_velocity=self.robot.max_velocity,
@@ -425,10 +425,8 @@ class _ActionPlanner:
                 roomy, cost, 1, self.request.timeout_s, check_budget=ROOMY_CARRY_CHECKS
             )
             if found.path is not None:
-                # Its blend must keep the same room.
-                self._found_in = roomy
-                return found
-        return self._search(seg, cost, self.request.attempts, self.request.timeout_s)
+                return found, roomy
+        return self._search(seg, cost, self.request.attempts, self.request.timeout_s), seg
 
     def _search(
         self,

@@ -363,7 +363,7 @@ class SimWorld:
             pos, _ = self._finger_state()
             if clear is not None and all(x >= c for x, c in zip(pos, clear, strict=True)):
                 return k
-            if self._opening is None and all(abs(x - target) < 1e-4 for x in pos):
+            if self._opening is None and self._fingers_open():
                 return k
         self._opening = None
         return limit + (self._unlock_fingers(released, target) if released else 0)
@@ -380,17 +380,17 @@ class SimWorld:
         self._command_fingers_to(ramp)
         self._opening = None if ramp == target else ramp
 
+    def _fingers_open(self) -> bool:
+        target = self.robot_facts.finger_open
+        return all(abs(x - target) < 1e-4 for x in self._finger_state()[0])
+
     def _finish_opening(self) -> int:
         """Steps until an opening left running by the retreat is done."""
         if self._gripper_closed:
             return 0
         steps = 0
-        target = self.robot_facts.finger_open
         limit = self._steps_for(self.physics.gripper_max_s)
-        while steps < limit and (
-            self._opening is not None
-            or not all(abs(x - target) < 1e-4 for x in self._finger_state()[0])
-        ):
+        while steps < limit and (self._opening is not None or not self._fingers_open()):
             self._advance_opening()
             self._step()
             steps += 1
@@ -439,7 +439,7 @@ class SimWorld:
         self._collide_pads(body, locked, False)
         self._command_fingers_to(target)
         steps, limit = 0, self._steps_for(self.physics.gripper_max_s)
-        while steps < limit and not all(abs(x - target) < 1e-4 for x in self._finger_state()[0]):
+        while steps < limit and not self._fingers_open():
             self._step()
             steps += 1
         self._collide_pads(body, locked, True)

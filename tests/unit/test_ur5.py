@@ -394,7 +394,7 @@ def test_the_planner_collides_a_link_as_pybullet_does_by_its_meshs_hull(
         for name, value in zip(UR5.arm_joints, q, strict=True):
             client.resetJointState(arm, joints[name], float(value))
         shape = client.createCollisionShape(pybullet.GEOM_CYLINDER, radius=0.015, height=0.2)
-        body = client.createMultiBody(0, shape, basePosition=[0.264, 0.178, 0.095])
+        body = client.createMultiBody(0, shape, basePosition=list(cyl.pose.xyz))
         closest = client.getClosestPoints(arm, body, 0.05)
         assert min(c[8] for c in closest) < 0.0  # the physics' arm is in it too
     finally:
