@@ -19,8 +19,8 @@ from clients.local import LocalStack
 from proto.keys import events_key
 from proto.messages import (
     GRASPS_FROM_ABOVE_CHOICES,
-    Ack,
     Horizon,
+    RunAccepted,
     RunEvent,
     RunRequest,
     RunResult,
@@ -86,7 +86,10 @@ def solve(
             lambda s: events.put(RunEvent.model_validate_json(s.payload.to_bytes())),
         )
         client.call(
-            "executive", "start", StartRun(run_id=run_id, request=request, scene=scene), Ack
+            "executive",
+            "start",
+            StartRun(run_id=run_id, request=request, scene=scene),
+            RunAccepted,
         )
         deadline = time.monotonic() + request.time_limit_s + 120
         result: RunResult | None = None

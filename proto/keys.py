@@ -4,6 +4,7 @@ Key space (``ns`` comes from config, so tests and runs stay apart):
   <ns>/alive/<service>/<instance>               liveliness token of a live instance
   <ns>/svc/<service>/<instance>/<method>        a complete queryable (request/reply)
   <ns>/run/<run_id>/events                      progress events of one run
+  <ns>/hold/<service>/<instance>/<run_id>       liveliness token: this instance holds this run
 
 Liveliness lives under ``alive`` rather than DESIGN.md's ``@alive``: chunks that start
 with ``@`` are verbatim in Zenoh 1.x and no wildcard ever matches them, which makes
@@ -31,7 +32,10 @@ from proto.messages import (
     PlanReply,
     PlanRequest,
     Pong,
+    RunAccepted,
     RunEvent,
+    RunHistory,
+    RunHistoryRequest,
     RunRef,
     StartRun,
     WorldCreated,
@@ -39,6 +43,15 @@ from proto.messages import (
 
 SCHEMA_PREFIX = "rhtamp.v1"
 SERVICES = ("task_planner", "reasoner", "motion_planner", "simulator", "executive")
+# Who logs in to the bus: every service as itself, the gateway, and `cli` (the local
+# clients of `rhtamp solve` and `rhtamp bench`). The router's access control is built
+# from the tables below, so a method's callers are written down once, here.
+PRINCIPALS = (*SERVICES, "gateway", "cli")
+# Who starts and follows runs; the executive calls every worker and the simulator.
+RUN_CLIENTS = frozenset({"gateway", "cli"})
+# Only the executive publishes run events; only run clients receive them.
+EVENT_PUBLISHERS = frozenset({"executive"})
+EVENT_SUBSCRIBERS = RUN_CLIENTS
 
 
 @dataclass(frozen=True)
@@ -48,13 +61,15 @@ class Method:
     request: type[Message]
     reply: type[Message]
     timeout_s: float
+    # Principals allowed to call it (besides the service itself, for its health check).
+    callers: frozenset[str] = frozenset({"executive"})
 
     def key(self, ns: str, instance: str) -> str:
         return f"{ns}/svc/{self.service}/{instance}/{self.name}"
 
 
 def _ping(service: str) -> Method:
-    return Method(service, "ping", Ping, Pong, 2.0)
+    return Method(service, "ping", Ping, Pong, 2.0, frozenset(PRINCIPALS))
 
 
 # Timeouts are the caller's patience, set above each service's own internal limit
@@ -84,8 +99,12 @@ METHODS: dict[str, dict[str, Method]] = {
     },
     "executive": {
         "ping": _ping("executive"),
-        "start": Method("executive", "start", StartRun, Ack, 10.0),
-        "cancel": Method("executive", "cancel", RunRef, Ack, 10.0),
+        "start": Method("executive", "start", StartRun, RunAccepted, 10.0, RUN_CLIENTS),
+        "cancel": Method("executive", "cancel", RunRef, Ack, 10.0, RUN_CLIENTS),
+        # The executive's own record of a run's events: the truth a client stores.
+        "history": Method(
+            "executive", "history", RunHistoryRequest, RunHistory, 10.0, RUN_CLIENTS
+        ),
     },
 }
 
@@ -115,6 +134,20 @@ def parse_alive_key(key: str) -> tuple[str, str]:
 
 def events_key(ns: str, run_id: str) -> str:
     return f"{ns}/run/{run_id}/events"
+
+
+def hold_key(ns: str, service: str, instance: str, run_id: str) -> str:
+    return f"{ns}/hold/{service}/{instance}/{run_id}"
+
+
+def hold_pattern(ns: str, service: str = "*", instance: str = "*", run_id: str = "*") -> str:
+    return f"{ns}/hold/{service}/{instance}/{run_id}"
+
+
+def parse_hold_key(key: str) -> tuple[str, str, str]:
+    """(service, instance, run_id) of a hold token's key."""
+    parts = key.split("/")
+    return parts[-3], parts[-2], parts[-1]
 
 
 def schema_name(model: type[BaseModel]) -> str:

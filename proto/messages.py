@@ -26,8 +26,16 @@ GRASPS_FROM_ABOVE_DOC = (
     "blocked, also try grasps tilted steeply down onto its upper end"
 )
 
+# A run id becomes a chunk of key expressions: letters, digits, '_' and '-' only, so
+# no id can widen a key ('*', '**', '/') or reach another run's keys.
+RUN_ID_PATTERN = r"^[A-Za-z0-9_-]{1,64}$"
+RunId = Annotated[str, Field(pattern=RUN_ID_PATTERN, description="a run's id")]
+
+
 class Message(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    # Non-finite numbers are refused everywhere: a NaN stored once made every later
+    # read of the record fail (JSON has no NaN).
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False)
 
 
 class ErrorInfo(Message):
@@ -188,22 +196,22 @@ class MotionReply(Message):
 
 
 class CreateWorld(Message):
-    run_id: str
+    run_id: RunId
     scene: Scene
     seed: int = 0
 
 
 class WorldCreated(Message):
-    run_id: str
+    run_id: RunId
     q: list[float]
 
 
 class RunRef(Message):
-    run_id: str
+    run_id: RunId
 
 
 class ExecuteRequest(Message):
-    run_id: str
+    run_id: RunId
     action: Action
     object_id: str
     gripper: Literal["close", "open"]
@@ -271,9 +279,14 @@ class RunRequest(Message):
 
 
 class StartRun(Message):
-    run_id: str
+    run_id: RunId
     request: RunRequest
     scene: Scene
+
+
+class RunAccepted(Message):
+    run_id: RunId
+    executive: str = Field(description="the executive instance that holds the run")
 
 
 class Timing(Message):
@@ -292,7 +305,7 @@ RunStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
 class RunResult(Message):
-    run_id: str
+    run_id: RunId
     status: RunStatus
     message: str = ""
     actions: list[str] = []
@@ -324,13 +337,29 @@ EventKind = Literal[
 
 
 class RunEvent(Message):
-    run_id: str
-    seq: int
+    run_id: RunId
+    seq: Annotated[int, Field(ge=1)]
     kind: EventKind
     iteration: int = 0
     wall_s: float = 0.0
     message: str = ""
     data: dict[str, Any] = {}
+
+
+class RunHistoryRequest(Message):
+    run_id: RunId
+    after: Annotated[int, Field(ge=0)] = Field(default=0, description="events after this seq")
+    limit: Annotated[int, Field(ge=1, le=1000)] = 500
+
+
+class RunHistory(Message):
+    """The executive's own record of a run: its events in order, from `after` on."""
+
+    run_id: RunId
+    known: bool = Field(description="whether this executive holds or held the run")
+    events: list[RunEvent] = []
+    finished: bool = Field(default=False, description="the run has ended on this executive")
+    more: bool = Field(default=False, description="events beyond `limit` remain")
 
 
 class RunRecord(Message):
@@ -339,3 +368,8 @@ class RunRecord(Message):
     request: RunRequest
     result: RunResult | None = None
     created_at: float
+    owner: str | None = Field(default=None, description="the API key's name that submitted it")
+    executive: str | None = Field(default=None, description="the executive holding the run")
+    queue_position: int | None = Field(
+        default=None, description="1 for the next run to start, while queued"
+    )

@@ -29,7 +29,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 from clients.bench.grid import Trial, trial_key
 from clients.local import LocalStack
 from proto.keys import events_key
-from proto.messages import Ack, RunEvent, RunRef, RunResult, StartRun
+from proto.messages import Ack, RunAccepted, RunEvent, RunRef, RunResult, StartRun
 from services.common.bus import Client, ServiceError
 from services.common.scenarios import scene_for
 
@@ -510,7 +510,7 @@ class StackSubmitter:
         deadline = time.monotonic() + patience_s
         while True:
             try:
-                self._client.call("executive", "start", start, Ack)
+                self._client.call("executive", "start", start, RunAccepted)
                 return
             except ServiceError as exc:
                 # "busy" is an executive at its run limit; another one may be free soon.

@@ -11,7 +11,7 @@ import zenoh
 from pydantic import ValidationError
 
 from proto.keys import SERVICES, events_key
-from proto.messages import Ack, RunEvent, RunResult, StartRun
+from proto.messages import RunAccepted, RunEvent, RunResult, StartRun
 from services.common.bus import Client
 from services.gateway.store import RunStore
 
@@ -58,7 +58,7 @@ class BusBackend:
                 log.warning("dropped a malformed event: %s", exc.errors()[0]["msg"])
 
     def start(self, req: StartRun, timeout_s: float) -> None:
-        self._client.call("executive", "start", req, Ack, timeout_s=timeout_s)
+        self._client.call("executive", "start", req, RunAccepted, timeout_s=timeout_s)
 
     def alive(self) -> dict[str, list[str]]:
         found = self._client.alive()

@@ -19,6 +19,7 @@ from proto.messages import (
     Message,
     MotionRequest,
     PlanRequest,
+    RunHistoryRequest,
     RunRef,
     RunRequest,
     StartRun,
@@ -93,6 +94,7 @@ def sample_requests(service: str) -> list[tuple[str, Message]]:
         return [
             ("start", StartRun(run_id="e1", request=req, scene=SCENE)),
             ("cancel", RunRef(run_id="e1")),
+            ("history", RunHistoryRequest(run_id="e1")),
         ]
     raise AssertionError(service)
 

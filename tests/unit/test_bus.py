@@ -9,7 +9,7 @@ import pytest
 import zenoh
 
 from proto.keys import method
-from proto.messages import Ack, Ping, Pong, RunRef, StartRun
+from proto.messages import Ack, Ping, Pong, RunAccepted, RunRef, StartRun
 from services.common.bus import Client, ServiceError, encoding_for, serve
 from services.common.config import BusConfig
 
@@ -29,14 +29,15 @@ def test_typed_reply_error_and_service_keeps_serving(
     config, session = bus
     seen: list[str] = []
 
-    def start(req: StartRun) -> Ack:
+    def start(req: StartRun) -> RunAccepted:
         seen.append(req.run_id)
-        return Ack()
+        return RunAccepted(run_id=req.run_id, executive="t1")
 
     def cancel(req: RunRef) -> Ack:
         raise ServiceError("infeasible", f"run_id: {req.run_id} cannot be cancelled", "run_id")
 
-    with serve(session, config.namespace, "executive", "t1", {"start": start, "cancel": cancel}):
+    handlers = {"start": start, "cancel": cancel, "history": cancel}
+    with serve(session, config.namespace, "executive", "t1", handlers):
         assert client.instances("executive") == ["t1"]
         assert client.ping("executive") == Pong(service="executive", instance="t1", pid=os.getpid())
         # Garbage on the wire: a typed error naming the field, not a dead service.
