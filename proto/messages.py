@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Annotated, Any, Literal, get_args
 
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictBool, StrictFloat, StrictInt
 
 from proto.scene import Pose, Scene
 
@@ -241,27 +241,38 @@ class Observation(Message):
 
 
 Horizon = int | Literal["inf"]
+# A scenario is named, never given as a path: the server opens only files under its
+# scenarios folder, so a request cannot make it read (or probe for) any other file.
+SCENARIO_NAME_PATTERN = r"^[A-Za-z0-9_\-]+(/[A-Za-z0-9_\-]+){0,7}$"
+MAX_HORIZON = 1000
+MAX_SEED = 2**31 - 1
 
 
 class RunRequest(Message):
-    """A problem to solve: a scenario by name, or a whole scene inline."""
+    """A problem to solve: a scenario by name, or a whole scene inline.
 
-    scenario: str | None = Field(
-        default=None,
-        description="e.g. clutter_table/15/problem_0",
-        examples=["clutter_table/15/problem_0"],
+    Types are strict (no "yes" for true, no 4.0 for 4): a request that says something
+    else than it means is refused, naming the field, rather than guessed at.
+    """
+
+    scenario: Annotated[str, Field(max_length=200, pattern=SCENARIO_NAME_PATTERN)] | None = (
+        Field(
+            default=None,
+            description="a scenario's name under the server's scenarios folder",
+            examples=["clutter_table/15/problem_0"],
+        )
     )
     scene: Scene | None = None
     robot: Literal["panda", "ur5", "husky_ur5"] | None = None
-    horizon: Horizon = 4
-    baseline: bool = False
-    seed: int = 0
-    max_iterations: Annotated[int, Field(ge=1, le=100000)] = 500
-    time_limit_s: Annotated[float, Field(gt=0, le=7200)] = 600.0
+    horizon: Annotated[StrictInt, Field(ge=1, le=MAX_HORIZON)] | Literal["inf"] = 4
+    baseline: StrictBool = False
+    seed: Annotated[StrictInt, Field(ge=0, le=MAX_SEED)] = 0
+    max_iterations: Annotated[StrictInt, Field(ge=1, le=100000)] = 500
+    time_limit_s: Annotated[StrictFloat, Field(gt=0, le=7200)] = 600.0
     # Overrides of the scene's perturbation model (None keeps the scene's value).
-    move_prob: Annotated[float, Field(ge=0, le=1)] | None = None
-    grasp_fail_prob: Annotated[float, Field(ge=0, le=1)] | None = None
-    perception_noise: Annotated[float, Field(ge=0, le=0.05)] | None = Field(
+    move_prob: Annotated[StrictFloat, Field(ge=0, le=1)] | None = None
+    grasp_fail_prob: Annotated[StrictFloat, Field(ge=0, le=1)] | None = None
+    perception_noise: Annotated[StrictFloat, Field(ge=0, le=0.05)] | None = Field(
         default=None, description="std dev of perceived positions, metres"
     )
     grasps_from_above: GraspsFromAbove = Field(
@@ -269,13 +280,6 @@ class RunRequest(Message):
         description=GRASPS_FROM_ABOVE_DOC + ": never, as a last resort (when the paper's "
         "grasps have led to a dead end the resets did not get out of), or always",
     )
-
-    @field_validator("horizon")
-    @classmethod
-    def _horizon_positive(cls, v: Horizon) -> Horizon:
-        if isinstance(v, int) and v < 1:
-            raise ValueError("horizon must be >= 1 or 'inf'")
-        return v
 
 
 class StartRun(Message):

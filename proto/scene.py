@@ -9,13 +9,25 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, StrictFloat, model_validator
 
-Vec3 = tuple[float, float, float]
+# Limits of what one scene may hold: a scene arrives from anyone who can reach the API,
+# and the simulator builds every body of it. The paper's largest table has 40 objects.
+MAX_OBJECTS = 200
+MAX_SURFACES = 50
+MAX_SLOTS = 100  # per surface
+MAX_COORD = 1000.0  # metres or radians: far beyond any workcell, finite for physics
+ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$"  # a PDDL object name and a key chunk
+
+Coord = Annotated[StrictFloat, Field(ge=-MAX_COORD, le=MAX_COORD)]
+Vec3 = tuple[Coord, Coord, Coord]
+Id = Annotated[str, Field(pattern=ID_PATTERN)]
+Extent = Annotated[StrictFloat, Field(gt=0, le=100.0)]
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=False)
+    # Numbers must be numbers (no "1" for 1.0) and finite: see proto.messages.Message.
+    model_config = ConfigDict(extra="forbid", frozen=False, allow_inf_nan=False)
 
 
 class Pose(_Strict):
@@ -36,8 +48,8 @@ class Box(_Strict):
 
 class Cylinder(_Strict):
     shape: Literal["cylinder"] = "cylinder"
-    radius: Annotated[float, Field(gt=0)]
-    height: Annotated[float, Field(gt=0)]
+    radius: Extent
+    height: Extent
 
 
 Shape = Annotated[Box | Cylinder, Field(discriminator="shape")]
@@ -46,21 +58,21 @@ Shape = Annotated[Box | Cylinder, Field(discriminator="shape")]
 class Slot(_Strict):
     """A named place on a surface (a goal or start location), a thin disc."""
 
-    id: str
+    id: Id
     pose: Pose
-    radius: Annotated[float, Field(gt=0)] = 0.03
+    radius: Extent = 0.03
 
 
 class Surface(_Strict):
     """A support: a table (a box whose top face holds objects) or a tray."""
 
-    id: str
+    id: Id
     kind: Literal["table", "tray"] = "table"
     pose: Pose
     size: Vec3
-    slots: list[Slot] = []
+    slots: Annotated[list[Slot], Field(max_length=MAX_SLOTS)] = []
     placement_region: (
-        Annotated[tuple[float, float, float, float], Field(description="x0, x1, y0, y1 (world)")]
+        Annotated[tuple[Coord, Coord, Coord, Coord], Field(description="x0, x1, y0, y1 (world)")]
         | None
     ) = None
     dock: Pose | None = Field(
@@ -72,11 +84,11 @@ class Surface(_Strict):
 
 
 class MovableObject(_Strict):
-    id: str
+    id: Id
     geometry: Shape
     pose: Pose
-    color: str = "green"
-    mass: Annotated[float, Field(gt=0)] = 0.05
+    color: Annotated[str, Field(max_length=32)] = "green"
+    mass: Annotated[StrictFloat, Field(gt=0, le=1000.0)] = 0.05
 
 
 class Tray(_Strict):
@@ -84,7 +96,7 @@ class Tray(_Strict):
 
     pose: Pose
     size: Vec3
-    slots: int = 4
+    slots: Annotated[int, Field(ge=1, le=16)] = 4
 
 
 class RobotSpec(_Strict):
@@ -96,8 +108,10 @@ class RobotSpec(_Strict):
 class Goal(_Strict):
     """Accepted states: the object held (Clutter Table) and/or objects on supports."""
 
-    holding: str | None = None
-    on: dict[str, str] = Field(default_factory=dict, description="object id -> surface or slot id")
+    holding: Id | None = None
+    on: Annotated[
+        dict[Id, Id], Field(max_length=MAX_OBJECTS, description="object id -> surface or slot id")
+    ] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _non_empty(self) -> Goal:
@@ -110,30 +124,34 @@ class MoveModel(_Strict):
     """Where a perturbed object goes: an offset from its initial pose, or a region."""
 
     kind: Literal["offset_from_initial", "uniform_region"] = "offset_from_initial"
-    offset: tuple[float, float] = (0.02, 0.02)
-    region: tuple[float, float, float, float] | None = Field(
+    offset: tuple[Coord, Coord] = (0.02, 0.02)
+    region: tuple[Coord, Coord, Coord, Coord] | None = Field(
         default=None, description="x0, x1, y0, y1 (world)"
     )
 
 
 class PerturbationModel(_Strict):
-    move_prob: Annotated[float, Field(ge=0, le=1)] = 0.0
+    move_prob: Annotated[StrictFloat, Field(ge=0, le=1)] = 0.0
     move: MoveModel = MoveModel()
-    grasp_fail_prob: Annotated[float, Field(ge=0, le=1)] = 0.0
-    perception_noise: Annotated[float, Field(ge=0, description="std dev, metres")] = 0.0
-    base_dock_noise: Annotated[float, Field(ge=0, description="std dev, metres")] = 0.0
+    grasp_fail_prob: Annotated[StrictFloat, Field(ge=0, le=1)] = 0.0
+    perception_noise: Annotated[
+        StrictFloat, Field(ge=0, le=0.05, description="std dev, metres")
+    ] = 0.0
+    base_dock_noise: Annotated[
+        StrictFloat, Field(ge=0, le=0.5, description="std dev, metres")
+    ] = 0.0
 
 
 class Scene(_Strict):
     """A whole problem: the world, the robot, the goal and how the world changes."""
 
     schema_version: Literal["rhtamp.v1"] = "rhtamp.v1"
-    name: str
-    source: str = ""
+    name: Annotated[str, Field(min_length=1, max_length=200)]
+    source: Annotated[str, Field(max_length=2000)] = ""
     domain: Literal["clutter", "non_monotonic", "sort_clutter"] = "clutter"
     robot: RobotSpec = RobotSpec()
-    surfaces: list[Surface]
-    objects: list[MovableObject]
+    surfaces: Annotated[list[Surface], Field(max_length=MAX_SURFACES)]
+    objects: Annotated[list[MovableObject], Field(max_length=MAX_OBJECTS)]
     goal: Goal
     perturbation: PerturbationModel = PerturbationModel()
 

@@ -31,7 +31,8 @@ def resolve(name_or_path: str) -> Path:
         raise ScenarioError(f"scenario: {name_or_path!r} is not a file")
     candidate = scenario_root() / (name_or_path if p.suffix else f"{name_or_path}.yaml")
     if not candidate.is_file():
-        raise ScenarioError(f"scenario: no scenario named {name_or_path!r} under {scenario_root()}")
+        # The message names what was asked for, never the server's folders.
+        raise ScenarioError(f"scenario: no scenario named {name_or_path!r}")
     return candidate
 
 
@@ -39,14 +40,14 @@ def load_scene(name_or_path: str) -> Scene:
     path = resolve(name_or_path)
     try:
         data = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise ScenarioError(f"scenario: {path} is not valid YAML: {exc}") from None
+    except (yaml.YAMLError, OSError, UnicodeDecodeError):
+        raise ScenarioError(f"scenario: {name_or_path!r} is not a readable YAML scene") from None
     try:
         return Scene.model_validate(data)
     except ValidationError as exc:
         first = exc.errors()[0]
         loc = ".".join(str(x) for x in first["loc"])
-        raise ScenarioError(f"scenario {path}: {loc}: {first['msg']}") from None
+        raise ScenarioError(f"scenario {name_or_path!r}: {loc}: {first['msg']}") from None
 
 
 def dump_scene(scene: Scene, path: Path) -> None:

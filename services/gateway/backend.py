@@ -1,64 +1,99 @@
-"""The gateway's link to the services: starting runs, recording their events, health."""
+"""The gateway's link to the executives: start, cancel, a run's history, who is alive.
+
+What arrives on a run's events key is only a nudge that the run has news: the events
+themselves are fetched from the executive that holds the run (`history`), since anyone
+who reaches the bus could put a forged event there (see services.gateway.keeper).
+"""
 
 from __future__ import annotations
 
 import logging
-import queue
-import threading
+from collections.abc import Callable
 from typing import Protocol
 
 import zenoh
-from pydantic import ValidationError
 
-from proto.keys import SERVICES, events_key
-from proto.messages import RunAccepted, RunEvent, RunResult, StartRun
+from proto.keys import SERVICES, events_key, hold_pattern, parse_hold_key
+from proto.messages import (
+    Ack,
+    RunAccepted,
+    RunHistory,
+    RunHistoryRequest,
+    RunRef,
+    StartRun,
+)
 from services.common.bus import Client
-from services.gateway.store import RunStore
 
 log = logging.getLogger("rhtamp.gateway")
 
 
 class Backend(Protocol):
-    def start(self, req: StartRun, timeout_s: float) -> None: ...
+    def executives(self) -> list[str]: ...
+    def holders(self) -> dict[str, str]: ...
+    def start(self, req: StartRun, executive: str, timeout_s: float) -> RunAccepted: ...
+    def cancel(self, run_id: str, executive: str, timeout_s: float) -> None: ...
+    def history(
+        self, run_id: str, executive: str, after: int, timeout_s: float
+    ) -> RunHistory: ...
     def alive(self) -> dict[str, list[str]]: ...
 
 
-def record_event(store: RunStore, ev: RunEvent) -> None:
-    """Store an event and move the run's status along."""
-    store.add_event(ev)
-    if ev.kind == "run_started":
-        store.set_status(ev.run_id, "running")
-    elif ev.kind == "run_finished":
-        try:
-            result = RunResult.model_validate(ev.data.get("result", {}))
-        except ValidationError:
-            result = RunResult(run_id=ev.run_id, status="failed", message=ev.message)
-        store.set_status(ev.run_id, result.status, result)
+def run_id_of_events_key(key: str) -> str | None:
+    """The run id of `<ns>/run/<id>/events`, or None for any other key."""
+    parts = key.split("/")
+    if len(parts) >= 3 and parts[-1] == "events" and parts[-3] == "run":
+        return parts[-2]
+    return None
 
 
 class BusBackend:
-    """Subscribes to every run's events; a writer thread stores them (Zenoh callbacks
-    must not block), so records fill in even when nobody is streaming."""
+    """Calls the executives over Zenoh; `on_news(run_id)` hears of new events."""
 
-    def __init__(self, session: zenoh.Session, namespace: str, store: RunStore) -> None:
+    def __init__(
+        self, session: zenoh.Session, namespace: str, on_news: Callable[[str], None]
+    ) -> None:
+        self._session, self._ns = session, namespace
         self._client = Client(session, namespace)
-        self._store = store
-        self._queue: queue.Queue[bytes | None] = queue.Queue()
-        self._writer = threading.Thread(target=self._write, name="event-writer", daemon=True)
-        self._writer.start()
-        self._sub = session.declare_subscriber(
-            events_key(namespace, "*"), lambda s: self._queue.put(s.payload.to_bytes())
+
+        def nudge(sample: zenoh.Sample) -> None:
+            # Only the key is read: the payload is not trusted, and parsing it here
+            # would block Zenoh's thread.
+            run_id = run_id_of_events_key(str(sample.key_expr))
+            if run_id is not None:
+                on_news(run_id)
+
+        self._sub = session.declare_subscriber(events_key(namespace, "*"), nudge)
+
+    def executives(self) -> list[str]:
+        return self._client.instances("executive")
+
+    def holders(self) -> dict[str, str]:
+        """run id -> the executive instance whose hold token says it holds that run."""
+        out: dict[str, str] = {}
+        for reply in self._session.liveliness().get(
+            hold_pattern(self._ns, "executive"), timeout=1.0
+        ):
+            if reply.ok is not None:
+                _svc, inst, run_id = parse_hold_key(str(reply.ok.key_expr))
+                out[run_id] = inst
+        return out
+
+    def start(self, req: StartRun, executive: str, timeout_s: float) -> RunAccepted:
+        return self._client.call(
+            "executive", "start", req, RunAccepted, timeout_s=timeout_s, instance=executive
         )
 
-    def _write(self) -> None:
-        while (raw := self._queue.get()) is not None:
-            try:
-                record_event(self._store, RunEvent.model_validate_json(raw))
-            except ValidationError as exc:
-                log.warning("dropped a malformed event: %s", exc.errors()[0]["msg"])
+    def cancel(self, run_id: str, executive: str, timeout_s: float) -> None:
+        self._client.call(
+            "executive", "cancel", RunRef(run_id=run_id), Ack, timeout_s=timeout_s,
+            instance=executive,
+        )
 
-    def start(self, req: StartRun, timeout_s: float) -> None:
-        self._client.call("executive", "start", req, RunAccepted, timeout_s=timeout_s)
+    def history(self, run_id: str, executive: str, after: int, timeout_s: float) -> RunHistory:
+        req = RunHistoryRequest(run_id=run_id, after=after)
+        return self._client.call(
+            "executive", "history", req, RunHistory, timeout_s=timeout_s, instance=executive
+        )
 
     def alive(self) -> dict[str, list[str]]:
         found = self._client.alive()
@@ -66,5 +101,3 @@ class BusBackend:
 
     def close(self) -> None:
         self._sub.undeclare()
-        self._queue.put(None)
-        self._writer.join(timeout=5)

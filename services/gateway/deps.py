@@ -5,6 +5,7 @@ from __future__ import annotations
 from fastapi import Request
 
 from services.gateway.backend import Backend
+from services.gateway.keeper import RunKeeper
 from services.gateway.settings import GatewaySettings
 from services.gateway.store import RunStore
 
@@ -17,6 +18,11 @@ def get_store(request: Request) -> RunStore:
 def get_backend(request: Request) -> Backend:
     backend: Backend = request.app.state.backend
     return backend
+
+
+def get_keeper(request: Request) -> RunKeeper:
+    keeper: RunKeeper = request.app.state.keeper
+    return keeper
 
 
 def get_settings(request: Request) -> GatewaySettings:

@@ -1,14 +1,16 @@
-"""The gateway process: a Zenoh session, the run store, and uvicorn serving the API."""
+"""The gateway process: a Zenoh session, the run store, its keeper, and uvicorn."""
 
 from __future__ import annotations
 
 import logging
 
 import uvicorn
-import zenoh
 
+from services.common.config import open_session
 from services.gateway.app import create_app
+from services.gateway.auth import ApiKeys
 from services.gateway.backend import BusBackend
+from services.gateway.keeper import RunKeeper
 from services.gateway.settings import GatewaySettings
 from services.gateway.store import RunStore
 
@@ -16,13 +18,20 @@ log = logging.getLogger("rhtamp.gateway")
 
 
 def main(settings: GatewaySettings) -> None:
+    # Refuse to start without keys: an API open to anyone is not a default.
+    api_keys = ApiKeys.load(settings.api_keys, settings.api_keys_file)
     store = RunStore(settings.database)
-    with zenoh.open(settings.bus.zenoh_config()) as session:
-        backend = BusBackend(session, settings.bus.namespace, store)
+    with open_session(settings.bus) as session:
+        holder: dict[str, RunKeeper] = {}
+        backend = BusBackend(session, settings.bus.namespace, lambda r: holder["k"].nudge(r))
+        keeper = RunKeeper(store, backend, settings)
+        holder["k"] = keeper
+        keeper.start()
         try:
-            app = create_app(settings, backend, store)
+            app = create_app(settings, backend, store, keeper, api_keys)
             # uvicorn handles SIGTERM/SIGINT itself and returns from run().
             uvicorn.run(app, host=settings.host, port=settings.port, log_level="info")
         finally:
+            keeper.close()
             backend.close()
             store.close()
