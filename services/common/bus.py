@@ -45,6 +45,15 @@ class ServiceError(Exception):
         return cls(info.code, info.message, info.field)
 
 
+class InstanceGone(ServiceError):
+    """The one instance a call was pinned to is no longer alive: whatever it held (a
+    simulator's world, an executive's run) is gone with it, so waiting cannot help."""
+
+    def __init__(self, service: str, instance: str) -> None:
+        super().__init__("unavailable", f"{service}/{instance} is gone")
+        self.service, self.instance = service, instance
+
+
 def encoding_for(model: type[BaseModel]) -> zenoh.Encoding:
     return zenoh.Encoding.APPLICATION_JSON.with_schema(schema_name(model))
 
@@ -227,6 +236,9 @@ class Client:
                 if result is not None:
                     return result  # type: ignore[return-value]
                 tried.append(inst)
+                if instance is not None and instance not in self.instances(service):
+                    # A get ends with no reply when its queryable's process dies.
+                    raise InstanceGone(service, instance)
             if time.monotonic() >= deadline:
                 break
             time.sleep(min(0.2, max(0.0, deadline - time.monotonic())))

@@ -518,7 +518,15 @@ class Run:
     def run(self) -> RunResult:
         self._t0 = time.perf_counter()
         status, message = "failed", ""
-        self.w.create(CreateWorld(run_id=self.run_id, scene=self.scene, seed=self.settings.seed))
+        try:
+            self.w.create(
+                CreateWorld(run_id=self.run_id, scene=self.scene, seed=self.settings.seed)
+            )
+        except Exception:
+            # A create that timed out may still finish: the simulator then drops it.
+            with contextlib.suppress(Exception):
+                self.w.destroy(RunRef(run_id=self.run_id))
+            raise
         try:
             self.emit(
                 "run_started",

@@ -23,7 +23,7 @@ from proto.messages import (
     RunRef,
     WorldCreated,
 )
-from services.common.bus import Client, ServiceError
+from services.common.bus import Client, InstanceGone, ServiceError
 
 R = TypeVar("R", bound=Message)
 
@@ -59,6 +59,8 @@ class BusWorkers:
                 return self._client.call(
                     service, method, req, reply, instance=instance, discovery_s=DISCOVERY_S
                 )
+            except InstanceGone:
+                raise  # the simulator that held the run's world is gone: nothing to wait for
             except ServiceError as exc:
                 if exc.code != "unavailable" or time.monotonic() > deadline:
                     raise

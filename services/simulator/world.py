@@ -9,7 +9,6 @@ observations.
 from __future__ import annotations
 
 import math
-import threading
 from collections.abc import Sequence
 
 import numpy as np
@@ -17,13 +16,9 @@ import pybullet
 from pybullet_utils.bullet_client import BulletClient
 
 from proto.messages import (
-    Ack,
-    CreateWorld,
     ExecuteReply,
     ExecuteRequest,
     Observation,
-    RunRef,
-    WorldCreated,
 )
 from proto.scene import Box, MovableObject, Pose, Scene, Surface
 from services.common.robots import RobotFacts, robot_facts
@@ -602,76 +597,3 @@ class SimWorld:
         if not self._closed:
             self._closed = True
             self._p.disconnect()
-
-
-class Simulator:
-    """The worlds of all runs, by run id. Safe to call from several threads: calls on
-    one world are serialised, different worlds proceed independently."""
-
-    def __init__(self, physics: PhysicsParams = DEFAULT_PHYSICS) -> None:
-        self.physics = physics
-        self._worlds: dict[str, tuple[SimWorld, threading.Lock]] = {}
-        self._lock = threading.Lock()
-
-    def create(self, request: CreateWorld) -> WorldCreated:
-        """A fresh world for the run; a world already there under that id is replaced
-        (so a retried create is harmless)."""
-        if not request.run_id:
-            raise ValueError("run_id: must not be empty")
-        world = SimWorld(request.scene, seed=request.seed, physics=self.physics)
-        with self._lock:
-            old = self._worlds.pop(request.run_id, None)
-            self._worlds[request.run_id] = (world, threading.Lock())
-        if old is not None:
-            with old[1]:
-                old[0].close()
-        return WorldCreated(run_id=request.run_id, q=world.q())
-
-    def world(self, run_id: str) -> SimWorld:
-        """The world of a run (KeyError if there is none); callers that step it
-        concurrently with the service must hold `lock(run_id)`."""
-        return self._entry(run_id)[0]
-
-    def lock(self, run_id: str) -> threading.Lock:
-        return self._entry(run_id)[1]
-
-    def _entry(self, run_id: str) -> tuple[SimWorld, threading.Lock]:
-        with self._lock:
-            try:
-                return self._worlds[run_id]
-            except KeyError:
-                raise KeyError(f"run_id: no world for run {run_id!r}") from None
-
-    def execute(self, request: ExecuteRequest) -> ExecuteReply:
-        world, lock = self._entry(request.run_id)
-        with lock:
-            return world.execute(request)
-
-    def observe(self, request: RunRef) -> Observation:
-        world, lock = self._entry(request.run_id)
-        with lock:
-            return world.observe()
-
-    def perturb_move(self, run_id: str, object_id: str, xyz: Sequence[float]) -> None:
-        world, lock = self._entry(run_id)
-        with lock:
-            world.perturb_move(object_id, xyz)
-
-    def destroy(self, request: RunRef) -> Ack:
-        with self._lock:
-            try:
-                world, lock = self._worlds.pop(request.run_id)
-            except KeyError:
-                raise KeyError(f"run_id: no world for run {request.run_id!r}") from None
-        with lock:
-            world.close()
-        return Ack()
-
-    def close(self) -> None:
-        """Release every world."""
-        with self._lock:
-            entries = list(self._worlds.values())
-            self._worlds.clear()
-        for world, lock in entries:
-            with lock:
-                world.close()
