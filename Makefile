@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup demo test lint unit serve schemas clean images up
+.PHONY: setup demo test lint unit serve schemas clean images up secrets
 
 $(BIN)/rhtamp: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -35,5 +35,10 @@ clean:
 images:
 	PY=$(PY) bash docker/build-images.sh
 
-up: images
+# The bus's CA, router certificate and per-service passwords, made here and never
+# committed; re-running keeps what exists. HOSTS="a b" adds names the router is dialled by.
+secrets: setup
+	$(BIN)/python -m services.common.bus_secrets --out .secrets $(foreach h,$(HOSTS),--host $(h))
+
+up: images secrets
 	docker-compose up -d

@@ -1,13 +1,17 @@
-# rhtamp on docker-compose (v1.29, file format 2.4): build the images first
-# (`make images`), then `docker-compose up -d`. Every service runs from rhtamp:latest
-# with its own command, connects to the router as a client, multicast scouting off.
+# rhtamp on docker-compose (v1.29, file format 2.4): build the images and the bus's
+# secrets first (`make images secrets`, or `make up`), then `docker-compose up -d`.
+# Every service runs from rhtamp:latest with its own command, connects to the router
+# as a client over TLS, multicast scouting off, and logs in as itself: each container
+# mounts only its own folder of .secrets/ (see docs/decisions/0001-bus-security.md),
+# and the router lets each login do only what proto/keys.py grants it.
 version: "2.4"
 
 x-bus: &bus
   RHTAMP_ZENOH_MODE: client
-  RHTAMP_ZENOH_CONNECT: tcp/router:7447
+  RHTAMP_ZENOH_CONNECT: tls/router:7447
   RHTAMP_NAMESPACE: rhtamp
   RHTAMP_LOG_LEVEL: INFO
+  RHTAMP_SECRETS: /run/secrets/rhtamp
 
 x-service: &service
   image: rhtamp:latest
@@ -30,9 +34,16 @@ services:
     image: rhtamp:latest
     init: true
     restart: unless-stopped
-    command: ["python", "-m", "services.router", "--listen", "tcp/0.0.0.0:7447"]
+    command: ["python", "-m", "services.router"]
     environment:
+      RHTAMP_ZENOH_MODE: router
+      RHTAMP_ZENOH_LISTEN: tls/0.0.0.0:7447
       RHTAMP_NAMESPACE: rhtamp
+      RHTAMP_LOG_LEVEL: INFO
+      # Its certificate, key and users file: logins required, access control on.
+      RHTAMP_SECRETS: /run/secrets/rhtamp
+    volumes:
+      - ./.secrets/router:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "router"]
@@ -40,6 +51,8 @@ services:
   task_planner:
     <<: *service
     command: ["python", "-m", "services.task_planner"]
+    volumes:
+      - ./.secrets/task_planner:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "task_planner"]
@@ -48,6 +61,8 @@ services:
     <<: *service
     scale: 2
     command: ["python", "-m", "services.reasoner"]
+    volumes:
+      - ./.secrets/reasoner:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "reasoner"]
@@ -56,6 +71,8 @@ services:
     <<: *service
     scale: 2
     command: ["python", "-m", "services.motion_planner"]
+    volumes:
+      - ./.secrets/motion_planner:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "motion_planner"]
@@ -63,6 +80,8 @@ services:
   simulator:
     <<: *service
     command: ["python", "-m", "services.simulator"]
+    volumes:
+      - ./.secrets/simulator:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "simulator"]
@@ -70,6 +89,8 @@ services:
   executive:
     <<: *service
     command: ["python", "-m", "services.executive"]
+    volumes:
+      - ./.secrets/executive:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "executive"]
@@ -84,6 +105,7 @@ services:
       - "${RHTAMP_PORT:-8000}:8000"
     volumes:
       - gateway-data:/data
+      - ./.secrets/gateway:/run/secrets/rhtamp:ro
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "gateway"]

@@ -309,7 +309,7 @@ RunStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 
 
 class RunResult(Message):
-    run_id: RunId
+    run_id: str
     status: RunStatus
     message: str = ""
     actions: list[str] = []

@@ -1,8 +1,11 @@
 """`python -m services.common.healthcheck SERVICE`: exit 0 if this container's instance
 of SERVICE answers a ping over the bus (liveliness alone would not prove it serves).
 
-For `router`: exit 0 if a client session reaches the router on this host. For
-`gateway`: exit 0 if its /healthz answers.
+For `router`: exit 0 if a client session reaches the router on this host, on the port
+and protocol it listens on, logged in with the router container's own credentials (a
+secured router refuses anonymous sessions; its ACL grants this login nothing). For
+`gateway`: exit 0 if its /healthz answers. Every check uses the container's own
+config (RHTAMP_SECRETS and friends), so it proves that login works too.
 """
 
 from __future__ import annotations
@@ -11,14 +14,31 @@ import json
 import sys
 import time
 import urllib.request
-
-import zenoh
+from dataclasses import replace
 
 from proto.keys import SERVICES
 from proto.messages import Ping, Pong
 from services.common.bus import Client, ServiceError
-from services.common.config import BusConfig
+from services.common.config import BusConfig, open_session
 from services.common.runtime import default_instance
+
+
+def router_probe(config: BusConfig, timeout_s: float = 3.0) -> BusConfig:
+    """A client config that dials the router's own listen endpoint on loopback."""
+    default = "tls/0.0.0.0:7447" if config.tls_cert else "tcp/0.0.0.0:7447"
+    listen = config.listen[0] if config.listen else default
+    proto, _, address = listen.partition("/")
+    port = address.rsplit(":", 1)[-1]
+    return replace(
+        config,
+        mode="client",
+        connect=[f"{proto}/127.0.0.1:{port}"],
+        listen=[],
+        tls_cert=None,
+        tls_key=None,
+        users_file=None,
+        connect_timeout_ms=int(timeout_s * 1000),
+    )
 
 
 def check(service: str, config: BusConfig, timeout_s: float = 3.0) -> str:
@@ -27,8 +47,7 @@ def check(service: str, config: BusConfig, timeout_s: float = 3.0) -> str:
         with urllib.request.urlopen("http://127.0.0.1:8000/healthz", timeout=timeout_s) as r:
             return f"gateway: {json.load(r)['status']}"
     if service == "router":
-        local = BusConfig(mode="client", connect=["tcp/127.0.0.1:7447"], namespace=config.namespace)
-        with zenoh.open(local.zenoh_config()) as session:
+        with open_session(router_probe(config, timeout_s)) as session:
             deadline = time.monotonic() + timeout_s
             while not list(session.info.routers_zid()):
                 if time.monotonic() > deadline:
@@ -38,7 +57,8 @@ def check(service: str, config: BusConfig, timeout_s: float = 3.0) -> str:
     if service not in SERVICES:
         raise RuntimeError(f"service: {service!r} is not one of {', '.join(SERVICES)}")
     instance = default_instance(service)
-    with zenoh.open(config.zenoh_config()) as session:
+    bounded = replace(config, connect_timeout_ms=int(timeout_s * 1000))
+    with open_session(bounded if config.mode == "client" else config) as session:
         try:
             pong = Client(session, config.namespace).call(
                 service, "ping", Ping(), Pong, timeout_s=timeout_s, instance=instance
@@ -53,6 +73,6 @@ if __name__ == "__main__":
         sys.exit("usage: python -m services.common.healthcheck SERVICE")
     try:
         print(check(sys.argv[1], BusConfig.from_env()))
-    except (RuntimeError, OSError) as exc:
+    except (RuntimeError, OSError, ValueError) as exc:  # BusOpenError is a RuntimeError
         print(f"unhealthy: {exc}")
         sys.exit(1)

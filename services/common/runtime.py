@@ -14,7 +14,7 @@ from contextlib import contextmanager
 import zenoh
 
 from services.common.bus import Handler, serve
-from services.common.config import BusConfig
+from services.common.config import BusConfig, BusOpenError, open_session
 
 
 def default_instance(service: str) -> str:
@@ -66,7 +66,13 @@ def run_service(
     """Serve `handlers` under `service` until SIGTERM/SIGINT."""
     log = logging.getLogger(f"rhtamp.{service}")
     inst = instance or default_instance(service)
-    with stop_signals() as stop, zenoh.open(config.zenoh_config()) as session:
+    try:
+        opened = open_session(config)
+    except (BusOpenError, ValueError) as exc:
+        # One clear line and a prompt exit (compose restarts us), not a traceback.
+        log.error("%s/%s cannot join the bus: %s", service, inst, exc)
+        raise SystemExit(2) from None
+    with stop_signals() as stop, opened as session:
         if on_session is not None:
             on_session(session)
         with serve(session, config.namespace, service, inst, handlers, workers):

@@ -100,6 +100,14 @@ def stack() -> Iterator[Stack]:
         timeout=1800,
         env={**os.environ, "PY": sys.executable},
     )
+    # The bus's secrets, as `make secrets` makes them (kept if they exist): compose
+    # mounts each service's folder of .secrets/ and the router refuses anyone else.
+    subprocess.run(
+        [sys.executable, "-m", "services.common.bus_secrets", "--out", str(ROOT / ".secrets")],
+        check=True,
+        timeout=60,
+        cwd=ROOT,
+    )
     port = free_port()
     env = {**os.environ, "RHTAMP_PORT": str(port)}
     s = Stack(
