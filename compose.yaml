@@ -101,6 +101,8 @@ services:
     environment:
       <<: *bus
       RHTAMP_DB: /data/gateway.sqlite3
+      # `name:key` lines; `make secrets` starts it with an `admin` key.
+      RHTAMP_API_KEYS_FILE: /run/secrets/rhtamp/api-keys
     ports:
       - "${RHTAMP_PORT:-8000}:8000"
     volumes:

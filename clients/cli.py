@@ -4,18 +4,18 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import queue
-import signal
 import sys
 import threading
 import time
 import uuid
 from pathlib import Path
 
-import zenoh
 from pydantic import ValidationError
 
 from clients.local import LocalStack
+from clients.supervisor import Interrupted, stop_on_signals
 from proto.keys import events_key
 from proto.messages import (
     GRASPS_FROM_ABOVE_CHOICES,
@@ -26,8 +26,11 @@ from proto.messages import (
     RunResult,
     StartRun,
 )
+from proto.scene import Scene
 from services.common.bus import Client, ServiceError
-from services.common.scenarios import ScenarioError, scene_for
+from services.common.bus_secrets import ensure_api_keys_file
+from services.common.config import open_session
+from services.common.scenarios import ScenarioError, load_scene, scene_for
 
 
 def parse_horizon(text: str) -> Horizon:
@@ -70,13 +73,17 @@ def solve(
     log_dir: Path | None = None,
     out: object = sys.stdout,
     events_file: Path | None = None,
+    secure: bool = True,
 ) -> tuple[RunResult, dict[str, int]]:
     """Start every service locally, run one problem; its result and each service's pid."""
     scene = scene_for(request)
     run_id = uuid.uuid4().hex[:12]
     events: queue.Queue[RunEvent] = queue.Queue()
     say = (lambda _s: None) if as_json else (lambda s: print(s, file=out, flush=True))  # type: ignore[call-overload]
-    with LocalStack(log_dir=log_dir) as stack, zenoh.open(stack.bus.zenoh_config()) as session:
+    with (
+        LocalStack(log_dir=log_dir, secure=secure) as stack,
+        open_session(stack.bus) as session,
+    ):
         client = Client(session, stack.namespace)
         say(f"starting services (logs in {stack.log_dir}) ...")
         stack.wait_ready(client)
@@ -127,21 +134,38 @@ def _summary(result: RunResult) -> str:
     )
 
 
+def _scenario_or_scene(scenario: str) -> tuple[str | None, Scene | None]:
+    """A scenario file is sent inline (as `scene`), anything else as a name: requests
+    take names only, so that a service never opens a file a caller chose."""
+    path = Path(scenario)
+    if path.suffix in (".yaml", ".yml") and path.is_file():
+        return None, load_scene(scenario)
+    return scenario, None
+
+
 def _cmd_solve(args: argparse.Namespace) -> int:
     try:
-        req = RunRequest(
-            scenario=args.scenario,
-            robot=args.robot,
-            horizon=args.horizon,
-            baseline=args.baseline,
-            seed=args.seed,
-            time_limit_s=args.time_limit,
-            move_prob=args.move_prob,
-            grasp_fail_prob=args.grasp_fail_prob,
-            perception_noise=args.perception_noise,
-            grasps_from_above=args.grasps_from_above,
-        )
-        result, processes = solve(req, as_json=args.json, events_file=args.events)
+        with stop_on_signals():
+            name, scene = _scenario_or_scene(args.scenario)
+            req = RunRequest(
+                scenario=name,
+                scene=scene,
+                robot=args.robot,
+                horizon=args.horizon,
+                baseline=args.baseline,
+                seed=args.seed,
+                time_limit_s=args.time_limit,
+                move_prob=args.move_prob,
+                grasp_fail_prob=args.grasp_fail_prob,
+                perception_noise=args.perception_noise,
+                grasps_from_above=args.grasps_from_above,
+            )
+            result, processes = solve(
+                req, as_json=args.json, events_file=args.events, secure=not args.plain_bus
+            )
+    except Interrupted as exc:
+        print(f"rhtamp solve: stopped by {exc}", file=sys.stderr)
+        return exc.exit_code
     except (ScenarioError, ValidationError, ServiceError, TimeoutError, RuntimeError) as exc:
         print(f"rhtamp solve: {exc}", file=sys.stderr)
         return 2
@@ -158,22 +182,43 @@ def _cmd_solve(args: argparse.Namespace) -> int:
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
-    stop = threading.Event()
-    for s in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(s, lambda *_: stop.set())
-    with (
-        LocalStack(
-            gateway_port=args.port, database=args.database, namespace=args.namespace
-        ) as stack,
-        zenoh.open(stack.bus.zenoh_config()) as session,
-    ):
-        stack.wait_ready(Client(session, stack.namespace))
-        print(
-            f"rhtamp serving: http://127.0.0.1:{args.port}  (logs in {stack.log_dir}); "
-            "Ctrl-C stops",
-            flush=True,
-        )
-        stop.wait()
+    """Serve until SIGINT/SIGTERM; a process of the stack that exits is restarted."""
+
+    def say(text: str) -> None:
+        print(f"rhtamp serve: {text}", flush=True)
+
+    keys_file: str | None = None
+    if not (os.environ.get("RHTAMP_API_KEYS") or os.environ.get("RHTAMP_API_KEYS_FILE")):
+        # No keys given: one made here on first start (an `admin` key), kept after.
+        keys_file = str(ensure_api_keys_file(args.api_keys_file))
+    try:
+        with (
+            stop_on_signals(),
+            LocalStack(
+                gateway_port=args.port,
+                database=args.database,
+                namespace=args.namespace,
+                restart=True,
+                notify=say,
+                secure=not args.plain_bus,
+                api_keys_file=keys_file,
+            ) as stack,
+            open_session(stack.bus) as session,
+        ):
+            stack.wait_ready(Client(session, stack.namespace))
+            keys = f"; API keys in {keys_file}" if keys_file else ""
+            print(
+                f"rhtamp serving: http://127.0.0.1:{args.port}  (logs in {stack.log_dir}"
+                f"{keys}); Ctrl-C stops",
+                flush=True,
+            )
+            stack.supervise(threading.Event())  # until a signal raises Interrupted
+    except Interrupted as exc:
+        say(f"stopped by {exc}")
+        return exc.exit_code
+    except (TimeoutError, RuntimeError) as exc:
+        print(f"rhtamp serve: {exc}", file=sys.stderr)
+        return 2
     return 0
 
 
@@ -203,11 +248,25 @@ def main(argv: list[str] | None = None) -> int:
     )
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")
+    s.add_argument(
+        "--plain-bus", action="store_true",
+        help="plain loopback TCP with no logins (default: TLS, logins, access control)",
+    )
     s.set_defaults(func=_cmd_solve)
     v = sub.add_parser("serve", help="run every service and the REST gateway locally")
     v.add_argument("--port", type=int, default=8000)
     v.add_argument("--database", default=str(Path(".cache") / "gateway.sqlite3"))
     v.add_argument("--namespace", default="rhtamp")
+    v.add_argument(
+        "--api-keys-file",
+        default=str(Path(".cache") / "api-keys"),
+        help="the gateway's name:key lines, made with an admin key if missing (unless "
+        "RHTAMP_API_KEYS or RHTAMP_API_KEYS_FILE is set)",
+    )
+    v.add_argument(
+        "--plain-bus", action="store_true",
+        help="plain loopback TCP with no logins (default: TLS, logins, access control)",
+    )
     v.set_defaults(func=_cmd_serve)
     sub.add_parser(
         "bench", help="run a benchmark grid and report it like the paper (rhtamp bench --help)"

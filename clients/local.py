@@ -1,23 +1,27 @@
 """A whole deployment on this machine: a router and every service as its own process.
 
 This is the embedded default of `rhtamp solve` and `rhtamp serve` (no Docker, no
-external router), and what the end-to-end tests start.
+external router), and what the end-to-end tests start. Its bus is locked as compose's
+is (TLS, a login per service, the router's access control; secrets made for the
+stack in its log folder), unless `secure=False` keeps plain loopback TCP.
 """
 
 from __future__ import annotations
 
 import os
-import signal
 import socket
-import subprocess
 import sys
+import threading
 import time
 import uuid
+from collections.abc import Callable
 from pathlib import Path
 from types import TracebackType
 
+from clients.supervisor import Supervisor
 from proto.keys import SERVICES
 from services.common.bus import Client
+from services.common.bus_secrets import ROUTER, ensure_secrets
 from services.common.config import BusConfig
 
 WORKER_SERVICES = SERVICES  # task_planner, reasoner, motion_planner, simulator, executive
@@ -30,6 +34,12 @@ def free_port() -> int:
 
 
 class LocalStack:
+    """A router and every service as processes of this one (see clients/supervisor.py for
+    why none of them outlives it). Enter it from the main thread.
+
+    With `restart=True` a process that exits on its own is started again, as long as
+    the caller runs `supervise(stop)` (or `poll()`) in the thread that entered."""
+
     def __init__(
         self,
         services: tuple[str, ...] = WORKER_SERVICES,
@@ -39,6 +49,10 @@ class LocalStack:
         database: str | None = None,
         router_port: int | None = None,
         replicas: dict[str, int] | None = None,
+        restart: bool = False,
+        notify: Callable[[str], None] | None = None,
+        secure: bool = True,
+        api_keys_file: str | None = None,
     ) -> None:
         self.namespace = namespace or f"rhtamp-{uuid.uuid4().hex[:8]}"
         self.router_port = router_port or free_port()
@@ -54,66 +68,90 @@ class LocalStack:
         self.gateway_port = gateway_port
         self.database = database
         self.log_dir = log_dir or Path(".cache") / "logs" / self.namespace
-        self._procs: dict[str, subprocess.Popen[bytes]] = {}
+        self.secure = secure
+        self.api_keys_file = api_keys_file
+        self._supervisor = Supervisor(restart=restart, notify=notify)
 
     @property
     def endpoint(self) -> str:
-        return f"tcp/127.0.0.1:{self.router_port}"
+        return f"{'tls' if self.secure else 'tcp'}/127.0.0.1:{self.router_port}"
+
+    @property
+    def secrets_dir(self) -> Path:
+        return self.log_dir / "secrets"
+
+    def config_for(self, principal: str) -> BusConfig:
+        """The client config of one principal of this stack (its own login)."""
+        config = BusConfig(mode="client", connect=[self.endpoint], namespace=self.namespace)
+        if not self.secure:
+            return config
+        return config.with_secrets(ensure_secrets(self.secrets_dir) / principal)
 
     @property
     def bus(self) -> BusConfig:
-        """The config a client of this stack uses."""
-        return BusConfig(mode="client", connect=[self.endpoint], namespace=self.namespace)
+        """The config this stack's local client (`rhtamp solve`, the bench) uses."""
+        return self.config_for("cli")
 
     def _spawn(self, name: str, args: list[str], env: dict[str, str]) -> None:
-        self.log_dir.mkdir(parents=True, exist_ok=True)
-        log = open(self.log_dir / f"{name}.log", "ab")  # noqa: SIM115 - owned by the child
         full_env = {
             **os.environ,
             "RHTAMP_INSTANCE": f"{name}-local",
             **env,
             "PYTHONUNBUFFERED": "1",
         }
-        self._procs[name] = subprocess.Popen(
-            [sys.executable, "-m", *args],
-            stdout=log,
-            stderr=subprocess.STDOUT,
-            env=full_env,
-            start_new_session=True,
+        self._supervisor.start(
+            name, [sys.executable, "-m", *args], full_env, self.log_dir / f"{name}.log"
         )
-        log.close()
 
     def start_service(self, service: str, replica: int = 0) -> None:
         name = service if replica == 0 else f"{service}-{replica}"
-        env = {**self.bus.env(), "RHTAMP_INSTANCE": f"{name}-local"}
+        env = {**self.config_for(service).env(), "RHTAMP_INSTANCE": f"{name}-local"}
         self._spawn(name, [f"services.{service}"], env)
+
+    def pids(self) -> dict[str, int]:
+        """The pid of each process of this stack now, by name (`router`, `reasoner-1`)."""
+        out = {}
+        for name in self._supervisor.names():
+            pid = self._supervisor.pid(name)
+            if pid is not None:
+                out[name] = pid
+        return out
 
     def exited(self) -> list[str]:
         """Processes of this stack that have exited (by name: `reasoner`, `reasoner-1`)."""
-        return sorted(n for n, p in self._procs.items() if p.poll() is not None)
+        return self._supervisor.exited()
+
+    def poll(self) -> None:
+        """Log exits and, with `restart`, start again the processes that are due."""
+        self._supervisor.poll()
+
+    def supervise(self, stop: threading.Event) -> None:
+        """Poll (restarting, with `restart`) until `stop` is set; in the entering thread."""
+        self._supervisor.run(stop)
 
     def stop_service(self, service: str, timeout_s: float = 10.0) -> None:
-        proc = self._procs.pop(service, None)
-        if proc is None:
-            return
-        proc.send_signal(signal.SIGTERM)
-        try:
-            proc.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        self._supervisor.stop([service], timeout_s)
 
     def __enter__(self) -> LocalStack:
-        router = BusConfig(mode="router", listen=[self.endpoint], namespace=self.namespace)
-        self._spawn("router", ["services.router"], router.env())
-        for s in self.services:
-            for r in range(self.replicas[s]):
-                self.start_service(s, r)
-        if self.gateway_port is not None:
-            env = self.bus.env()
-            if self.database:
-                env["RHTAMP_DB"] = self.database
-            self._spawn("gateway", ["services.gateway", "--port", str(self.gateway_port)], env)
+        try:
+            router = BusConfig(mode="router", listen=[self.endpoint], namespace=self.namespace)
+            if self.secure:
+                router = router.with_secrets(ensure_secrets(self.secrets_dir) / ROUTER)
+            self._spawn("router", ["services.router"], router.env())
+            for s in self.services:
+                for r in range(self.replicas[s]):
+                    self.start_service(s, r)
+            if self.gateway_port is not None:
+                env = self.config_for("gateway").env()
+                if self.database:
+                    env["RHTAMP_DB"] = self.database
+                if self.api_keys_file:
+                    env["RHTAMP_API_KEYS_FILE"] = self.api_keys_file
+                self._spawn("gateway", ["services.gateway", "--port", str(self.gateway_port)], env)
+        except BaseException:
+            # A signal or a failed start half-way: what did start is not left behind.
+            self.__exit__(*sys.exc_info())
+            raise
         return self
 
     def wait_ready(self, client: Client, timeout_s: float = 60.0) -> None:
@@ -123,7 +161,7 @@ class LocalStack:
             missing = [s for s in self.services if len(alive.get(s, [])) < self.replicas[s]]
             if not missing:
                 return
-            dead = [n for n, p in self._procs.items() if p.poll() is not None]
+            dead = self.exited()
             if dead:
                 raise RuntimeError(f"services exited at start: {dead} (logs in {self.log_dir})")
             if time.monotonic() > deadline:
@@ -136,6 +174,6 @@ class LocalStack:
         exc: BaseException | None,
         tb: TracebackType | None,
     ) -> None:
-        # Services first, router last, so nobody loses the bus while shutting down.
-        for name in [n for n in self._procs if n != "router"] + ["router"]:
-            self.stop_service(name)
+        # Services first (together), router last, so nobody loses the bus while shutting
+        # down; each group gets SIGTERM, a bounded wait, then SIGKILL.
+        self._supervisor.stop_all(last=("router",))

@@ -1,17 +1,15 @@
 """`rhtamp bench`: run a benchmark grid on one local deployment; `rhtamp bench report`.
 
 Exit codes: 0 the grid ran to the end (failing trials are results, not errors),
-2 bad arguments, 3 the deployment broke and the bench stopped, 130 interrupted. The
-file keeps every finished trial; the same command again resumes.
+2 bad arguments, 3 the deployment broke and the bench stopped, 130 interrupted (143
+by SIGTERM). The file keeps every finished trial; the same command again resumes.
 """
 
 from __future__ import annotations
 
 import argparse
 import shlex
-import signal
 import sys
-import threading
 import time
 from pathlib import Path
 
@@ -34,6 +32,7 @@ from clients.bench.runner import (
     pending,
     run_trials,
 )
+from clients.supervisor import Interrupted, stop_on_signals
 from proto.messages import GRASPS_FROM_ABOVE_CHOICES
 from services.common.scenarios import ScenarioError
 
@@ -134,10 +133,6 @@ def _report(argv: list[str]) -> int:
     return 0
 
 
-def _interrupt(_signum: int, _frame: object) -> None:
-    raise KeyboardInterrupt
-
-
 def _run(argv: list[str]) -> int:
     args = run_parser().parse_args(argv)
     try:
@@ -171,15 +166,13 @@ def _run(argv: list[str]) -> int:
     if not todo:
         print(f"rhtamp bench: all {len(trials)} trials are in {args.out}", file=sys.stderr)
         return _final_report(args, 0)
-    # `kill` stops the bench as Ctrl-C does: the deployment is shut down, not orphaned.
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _interrupt)
     command = "rhtamp bench " + " ".join(shlex.quote(a) for a in argv)
     print(f"rhtamp bench: {command}", file=sys.stderr, flush=True)
     t0 = time.monotonic()
     code = 0
     try:
-        with StackSubmitter(layout, log_dir=args.log_dir) as submitter:
+        # `kill` stops the bench as Ctrl-C does: the deployment is shut down, not orphaned.
+        with stop_on_signals(), StackSubmitter(layout, log_dir=args.log_dir) as submitter:
             print(
                 f"rhtamp bench: deployment up in {time.monotonic() - t0:.1f} s "
                 f"(replicas {submitter.stack.replicas}; logs in {submitter.stack.log_dir})",
@@ -202,13 +195,13 @@ def _run(argv: list[str]) -> int:
     except BenchAborted as exc:
         print(f"rhtamp bench: stopped: {exc}", file=sys.stderr)
         code = 3
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         print(
             f"rhtamp bench: interrupted; finished trials are in {args.out} "
             "(the same command resumes)",
             file=sys.stderr,
         )
-        code = 130
+        code = exc.exit_code if isinstance(exc, Interrupted) else 130  # 143 for SIGTERM
     except (TimeoutError, RuntimeError) as exc:
         print(f"rhtamp bench: deployment failed: {exc}", file=sys.stderr)
         return 3

@@ -9,6 +9,7 @@ mount each service's folder alone, read-only:
   DIR/ca/{ca.pem,key.pem}                     the CA's key: mounted nowhere, kept to reissue
   DIR/router/{cert.pem,key.pem,ca.pem,users.txt,user,password}
   DIR/<principal>/{ca.pem,user,password}      one per principal of proto.keys.PRINCIPALS
+  DIR/gateway/api-keys                        the REST API's keys (`admin:KEY` at first)
 
 `users.txt` holds the `user:password` lines of the router's
 `transport/auth/usrpwd/dictionary_file`. The router's own `user`/`password` let its
@@ -199,6 +200,23 @@ def _ensure_login(folder: Path, user: str, ca_pem: bytes) -> str:
     return password
 
 
+API_KEYS_FILE = "api-keys"
+
+
+def ensure_api_keys_file(path: str | Path) -> Path:
+    """A gateway's `RHTAMP_API_KEYS_FILE`: an `admin` key to start with; add a
+    `name:key` line per user (kept as it is on later runs)."""
+    p = Path(path)
+    if not p.exists():
+        _folder(p.parent)
+        _write(p, f"admin:{secrets.token_urlsafe(32)}\n".encode())
+    return p
+
+
+def _ensure_api_keys(folder: Path) -> None:
+    ensure_api_keys_file(folder / API_KEYS_FILE)
+
+
 def ensure_secrets(out: str | Path, hosts: Sequence[str] = (), namespace: str = "rhtamp") -> Path:
     """Create what is missing under `out` (see the module docstring); returns `out`."""
     root = _folder(Path(out))
@@ -210,6 +228,7 @@ def ensure_secrets(out: str | Path, hosts: Sequence[str] = (), namespace: str = 
         lines.append(f"{user}:{password}\n")
     router = root / ROUTER
     _ensure_router_cert(router, ca, ca_key, hosts)
+    _ensure_api_keys(root / "gateway")
     users = "".join(lines).encode()
     users_path = router / "users.txt"
     if not users_path.exists() or users_path.read_bytes() != users:

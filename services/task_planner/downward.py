@@ -4,6 +4,13 @@ wheel) on PDDL text.
 Each call gets its own temporary directory, so concurrent calls never share the
 translator's `output.sas` or the `sas_plan` file. The search runs in its own process
 group, killed on timeout, as is a translation that runs past it.
+
+Neither outlives the planner process: the search is started by util-linux's `setpriv
+--pdeathsig KILL` (an exec, ~1 ms, where a `preexec_fn` could deadlock this threaded
+process), so the kernel kills it when the planner thread that started it exits, which
+that thread does not do before the search ends (it waits for it) unless the whole
+process dies. The translator server ends with the planner on its own
+(translator_server.py).
 """
 
 from __future__ import annotations
@@ -14,6 +21,7 @@ import importlib.util
 import os
 import re
 import resource
+import shutil
 import signal
 import subprocess
 import tempfile
@@ -102,6 +110,14 @@ def _tail(text: str, lines: int = 15) -> str:
     return "\n".join(text.strip().splitlines()[-lines:])
 
 
+@functools.cache
+def _die_with_parent() -> list[str]:
+    """The prefix that gives a command PR_SET_PDEATHSIG=SIGKILL ([] without setpriv:
+    then only a write to the planner's closed pipe stops an orphaned search)."""
+    setpriv = shutil.which("setpriv")
+    return [setpriv, "--pdeathsig", "KILL", "--"] if setpriv else []
+
+
 def search_path() -> Path:
     """The search binary the driver would run (its release build)."""
     path = driver_path().parent / "builds" / "release" / "bin" / "downward"
@@ -153,7 +169,8 @@ def _search(
     work: Path, sas_file: Path, plan_file: Path, start: float, timeout_s: float, translated: str
 ) -> DownwardResult:
     remaining = max(0.05, timeout_s - (time.perf_counter() - start))
-    cmd = [str(search_path()), "--search", SEARCH, "--internal-plan-file", str(plan_file)]
+    cmd = [*_die_with_parent(), str(search_path()), "--search", SEARCH,
+           "--internal-plan-file", str(plan_file)]
     with open(sas_file, "rb") as task:
         proc = subprocess.Popen(
             cmd,

@@ -26,12 +26,26 @@ ROOT = Path(__file__).resolve().parents[2]
 RUN = {"scenario": "clutter_table/15/problem_0", "horizon": 4, "seed": 0}
 
 
+def admin_key() -> str:
+    """The `admin` key that `make secrets` writes for the gateway."""
+    for line in (ROOT / ".secrets" / "gateway" / "api-keys").read_text().splitlines():
+        name, _, key = line.partition(":")
+        if name.strip() == "admin":
+            return key.strip()
+    raise AssertionError("no admin key in .secrets/gateway/api-keys")
+
+
 @dataclass
 class Stack:
     project: str
     base: str
     env: dict[str, str]
     client: docker.DockerClient
+    key: str = ""
+
+    @property
+    def headers(self) -> dict[str, str]:
+        return {"Authorization": f"Bearer {self.key}"}
 
     def compose(self, *args: str) -> None:
         subprocess.run(
@@ -71,14 +85,16 @@ class Stack:
             time.sleep(1)
 
     def submit(self, body: dict[str, Any] = RUN) -> str:
-        r = httpx.post(f"{self.base}/v1/runs", json=body, timeout=30)
+        r = httpx.post(f"{self.base}/v1/runs", json=body, headers=self.headers, timeout=30)
         assert r.status_code == 202, r.text
         run_id: str = r.json()["id"]
         return run_id
 
     def events(self, run_id: str, on_event: Any = None) -> list[dict[str, Any]]:
         out: list[dict[str, Any]] = []
-        with httpx.stream("GET", f"{self.base}/v1/runs/{run_id}/events", timeout=900) as s:
+        with httpx.stream(
+            "GET", f"{self.base}/v1/runs/{run_id}/events", headers=self.headers, timeout=900
+        ) as s:
             for line in s.iter_lines():
                 if line.startswith("data: "):
                     ev = json.loads(line[len("data: ") :])
@@ -88,7 +104,9 @@ class Stack:
         return out
 
     def record(self, run_id: str) -> dict[str, Any]:
-        rec: dict[str, Any] = httpx.get(f"{self.base}/v1/runs/{run_id}", timeout=10).json()
+        rec: dict[str, Any] = httpx.get(
+            f"{self.base}/v1/runs/{run_id}", headers=self.headers, timeout=10
+        ).json()
         return rec
 
 
@@ -111,7 +129,11 @@ def stack() -> Iterator[Stack]:
     port = free_port()
     env = {**os.environ, "RHTAMP_PORT": str(port)}
     s = Stack(
-        f"rhtamp-test-{uuid.uuid4().hex[:6]}", f"http://127.0.0.1:{port}", env, docker.from_env()
+        f"rhtamp-test-{uuid.uuid4().hex[:6]}",
+        f"http://127.0.0.1:{port}",
+        env,
+        docker.from_env(),
+        admin_key(),
     )
     try:
         s.compose("up", "-d")
@@ -212,3 +234,53 @@ def test_gateway_restart_keeps_finished_runs(stack: Stack) -> None:
     after = stack.events(run_id)
     assert [e["seq"] for e in after] == [e["seq"] for e in before]
     assert after[-1] == before[-1]
+
+
+def test_runs_beyond_capacity_wait_queued_and_all_complete(stack: Stack) -> None:
+    """8 runs at once on one executive with room for 4: the others wait as `queued`
+    (with their place), then start; every run completes with every event."""
+    ids = [stack.submit() for _ in range(8)]
+    seen_queued: set[str] = set()
+    most_running = 0
+    finished: dict[str, dict[str, Any]] = {}
+    deadline = time.monotonic() + 1500
+    while len(finished) < len(ids):
+        assert time.monotonic() < deadline, f"not all finished: {finished.keys()}"
+        recs = [stack.record(i) for i in ids]
+        most_running = max(most_running, sum(r["status"] == "running" for r in recs))
+        for r in recs:
+            if r["status"] == "queued":
+                assert r["queue_position"] >= 1
+                seen_queued.add(r["id"])
+            elif r["status"] not in ("running",):
+                finished[r["id"]] = r
+        time.sleep(1)
+    assert len(seen_queued) >= 4 and most_running <= 4
+    for run_id in ids:
+        assert finished[run_id]["status"] == "succeeded", finished[run_id]
+        _assert_succeeded(stack, run_id, stack.events(run_id))
+
+
+def test_schemathesis_finds_no_server_error_and_no_schema_violation(stack: Stack) -> None:
+    """The deployed API against its own schema, with a bounded budget; the runs it
+    submitted are cancelled after."""
+    try:
+        done = subprocess.run(
+            [
+                sys.executable, "-m", "schemathesis.cli", "run", f"{stack.base}/openapi.json",
+                "--checks", "not_a_server_error,status_code_conformance,"
+                "content_type_conformance,response_schema_conformance",
+                "--max-examples", "25", "--header", f"Authorization: Bearer {stack.key}",
+                "--exclude-path-regex", "/events$", "--request-timeout", "30",
+            ],
+            capture_output=True, text=True, timeout=900, check=False,
+        )
+    finally:
+        for rec in httpx.get(
+            f"{stack.base}/v1/runs", headers=stack.headers, params={"limit": 1000}, timeout=30
+        ).json():
+            if rec["status"] in ("queued", "running"):
+                httpx.post(
+                    f"{stack.base}/v1/runs/{rec['id']}/cancel", headers=stack.headers, timeout=30
+                )
+    assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]

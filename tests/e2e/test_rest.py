@@ -17,9 +17,16 @@ import pytest
 from clients.local import free_port
 
 
+class Server:
+    def __init__(self, base: str, key: str) -> None:
+        self.base = base
+        self.headers = {"Authorization": f"Bearer {key}"}
+
+
 @pytest.fixture()
-def server(tmp_path: Path) -> Iterator[str]:
+def server(tmp_path: Path) -> Iterator[Server]:
     port = free_port()
+    keys = tmp_path / "api-keys"
     log_path = tmp_path / "serve.log"
     log = log_path.open("wb")
     proc = subprocess.Popen(
@@ -34,44 +41,55 @@ def server(tmp_path: Path) -> Iterator[str]:
             str(tmp_path / "runs.sqlite3"),
             "--namespace",
             f"e2e-{uuid.uuid4().hex[:6]}",
+            "--api-keys-file",
+            str(keys),
         ],
         stdout=log,
         stderr=subprocess.STDOUT,
     )
     log.close()
     base = f"http://127.0.0.1:{port}"
-    deadline = time.monotonic() + 90
-    while True:
-        assert proc.poll() is None, log_path.read_text()
-        try:
-            if httpx.get(f"{base}/healthz", timeout=2).json()["status"] == "ok":
-                break
-        except httpx.HTTPError:
-            pass
-        assert time.monotonic() < deadline, "gateway not healthy after 90 s"
-        time.sleep(0.5)
-    yield base
-    proc.send_signal(signal.SIGINT)
     try:
-        proc.wait(timeout=30)
-    except subprocess.TimeoutExpired:
-        proc.kill()
-        proc.wait()
+        deadline = time.monotonic() + 90
+        while True:
+            assert proc.poll() is None, log_path.read_text()
+            try:
+                if httpx.get(f"{base}/healthz", timeout=2).json()["status"] == "ok":
+                    break
+            except httpx.HTTPError:
+                pass
+            assert time.monotonic() < deadline, "gateway not healthy after 90 s"
+            time.sleep(0.5)
+        # `rhtamp serve` made the file with an admin key on its first start.
+        name, _, key = keys.read_text().strip().partition(":")
+        assert name == "admin" and len(key) >= 16
+        yield Server(base, key)
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
 
 
-def test_rest_submission_succeeds_and_stream_shows_the_horizon_moving(server: str) -> None:
-    health = httpx.get(f"{server}/healthz").json()
+def test_rest_submission_succeeds_and_stream_shows_the_horizon_moving(server: Server) -> None:
+    health = httpx.get(f"{server.base}/healthz").json()
     assert all(health["services"][s] for s in ("task_planner", "reasoner", "executive"))
+    assert httpx.post(f"{server.base}/v1/runs", json={"scenario": "x"}).status_code == 401
     r = httpx.post(
-        f"{server}/v1/runs",
+        f"{server.base}/v1/runs",
         json={"scenario": "clutter_table/15/problem_0", "horizon": 4, "seed": 0},
+        headers=server.headers,
     )
     assert r.status_code == 202, r.text
     run_id = r.json()["id"]
     assert r.headers["location"] == f"/v1/runs/{run_id}"
 
     events = []
-    with httpx.stream("GET", f"{server}/v1/runs/{run_id}/events", timeout=900) as stream:
+    with httpx.stream(
+        "GET", f"{server.base}/v1/runs/{run_id}/events", headers=server.headers, timeout=900
+    ) as stream:
         for line in stream.iter_lines():
             if line.startswith("data: "):
                 events.append(json.loads(line[len("data: ") :]))
@@ -83,18 +101,22 @@ def test_rest_submission_succeeds_and_stream_shows_the_horizon_moving(server: st
     windows = [e["data"]["window"] for e in events if e["kind"] == "horizon_check"]
     assert all(1 <= len(w) <= 4 for w in windows)
 
-    record = httpx.get(f"{server}/v1/runs/{run_id}").json()
+    record = httpx.get(f"{server.base}/v1/runs/{run_id}", headers=server.headers).json()
     assert record["status"] == "succeeded", record
     assert record["result"]["actions"][-1] == "pick(object_0, table)"
 
 
-def test_rest_rejects_bad_submission_and_keeps_serving(server: str) -> None:
+def test_rest_rejects_bad_submission_and_keeps_serving(server: Server) -> None:
     r = httpx.post(
-        f"{server}/v1/runs", json={"scenario": "clutter_table/15/problem_0", "horizon": "forever"}
+        f"{server.base}/v1/runs",
+        json={"scenario": "clutter_table/15/problem_0", "horizon": "forever"},
+        headers=server.headers,
     )
     assert r.status_code == 422 and "horizon" in r.text
     r = httpx.post(
-        f"{server}/v1/runs", content=b"{not json", headers={"content-type": "application/json"}
+        f"{server.base}/v1/runs",
+        content=b"{not json",
+        headers={**server.headers, "content-type": "application/json"},
     )
     assert r.status_code == 422
-    assert httpx.get(f"{server}/healthz").status_code == 200
+    assert httpx.get(f"{server.base}/healthz").status_code == 200

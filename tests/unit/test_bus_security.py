@@ -104,7 +104,10 @@ def test_secrets_layout_is_least_privilege_and_idempotent(secrets_dir: Path) -> 
     assert stat.S_IMODE(secrets_dir.stat().st_mode) == 0o700
     for principal in PRINCIPALS:
         folder = secrets_dir / principal
-        assert sorted(p.name for p in folder.iterdir()) == ["ca.pem", "password", "user"]
+        expected = ["ca.pem", "password", "user"]
+        if principal == "gateway":  # the REST API's keys are the gateway's secret too
+            expected = ["api-keys", *expected]
+        assert sorted(p.name for p in folder.iterdir()) == expected
         assert stat.S_IMODE(folder.stat().st_mode) == 0o700
         assert all(stat.S_IMODE(p.stat().st_mode) == 0o600 for p in folder.iterdir())
         assert (folder / "user").read_text() == principal
