@@ -13,7 +13,7 @@ from typing import Protocol
 
 import zenoh
 
-from proto.keys import SERVICES, events_key, hold_pattern, parse_hold_key
+from proto.keys import SERVICES, events_key
 from proto.messages import (
     Ack,
     RunAccepted,
@@ -29,7 +29,6 @@ log = logging.getLogger("rhtamp.gateway")
 
 class Backend(Protocol):
     def executives(self) -> list[str]: ...
-    def holders(self) -> dict[str, str]: ...
     def start(self, req: StartRun, executive: str, timeout_s: float) -> RunAccepted: ...
     def cancel(self, run_id: str, executive: str, timeout_s: float) -> None: ...
     def history(
@@ -66,17 +65,6 @@ class BusBackend:
 
     def executives(self) -> list[str]:
         return self._client.instances("executive")
-
-    def holders(self) -> dict[str, str]:
-        """run id -> the executive instance whose hold token says it holds that run."""
-        out: dict[str, str] = {}
-        for reply in self._session.liveliness().get(
-            hold_pattern(self._ns, "executive"), timeout=1.0
-        ):
-            if reply.ok is not None:
-                _svc, inst, run_id = parse_hold_key(str(reply.ok.key_expr))
-                out[run_id] = inst
-        return out
 
     def start(self, req: StartRun, executive: str, timeout_s: float) -> RunAccepted:
         return self._client.call(

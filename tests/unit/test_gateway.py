@@ -42,9 +42,6 @@ class Executives:
     def executives(self) -> list[str]:
         return sorted(self.live)
 
-    def holders(self) -> dict[str, str]:
-        return {r: "e1" for r in self.active}
-
     def start(self, req: StartRun, executive: str, timeout_s: float) -> RunAccepted:
         if len(self.active) >= self.capacity:
             raise ServiceError("unavailable", f"executive busy: {len(self.active)} runs")
