@@ -337,7 +337,11 @@ def test_events_stream_in_order_and_survive_restart(tmp_path: Path) -> None:
     assert kinds == ["run_started", "task_plan", "run_finished"]
     headers = {**auth(), "Last-Event-ID": "2"}
     with http2.stream("GET", f"/v1/runs/{run_id}/events", headers=headers) as r:
-        assert "event: task_plan" not in "".join(r.iter_text())
+        assert r.status_code == 200
+        rest = "".join(r.iter_text())
+    assert "event: task_plan" not in rest and "event: run_finished" in rest
+    assert [x["id"] for x in http2.get("/v1/runs?limit=1", headers=auth()).json()] == [run_id]
+    assert http2.get("/v1/runs?limit=0", headers=auth()).status_code == 422
 
 
 def test_the_schema_documents_every_status_and_health_is_open(tmp_path: Path) -> None:

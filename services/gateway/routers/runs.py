@@ -74,7 +74,7 @@ def submit(
 
 @router.get("", response_model=list[RunRecord], responses=responses(401, 422))
 def list_runs(
-    store: Store, who: Who, limit: Annotated[int, Query(ge=1, le=1000, strict=True)] = 100
+    store: Store, who: Who, limit: Annotated[int, Query(ge=1, le=1000)] = 100
 ) -> list[RunRecord]:
     """The caller's newest runs (every run, for `admin`)."""
     return store.recent(limit, owner=None if who.admin else who.name)
@@ -134,7 +134,7 @@ async def stream_events(
     store: Store,
     settings: Settings,
     who: Who,
-    last_event_id: Annotated[int | None, Header(ge=0, strict=True)] = None,
+    last_event_id: Annotated[int | None, Header(ge=0)] = None,
 ) -> StreamingResponse:
     """Server-Sent Events of a run, from the first (or after Last-Event-ID) to the end."""
     _visible(store, run_id, who)
