@@ -183,3 +183,20 @@ def test_forged_events_on_an_open_bus_are_never_stored(
     assert [e["seq"] for e in events] == list(range(1, len(events) + 1))
     assert gw.record(run_id)["status"] == "succeeded"
     assert httpx.get(f"{gw.base}/v1/runs/nosuchrun", headers=HEADERS).status_code == 404
+
+
+def test_a_run_cancelled_over_rest_ends_cancelled_on_its_executive(
+    deployment: tuple[Gateway, dict[str, subprocess.Popen[bytes]]],
+) -> None:
+    gw, _ = deployment
+    run_id = gw.submit()
+    _after_first_execution(gw, run_id)
+    r = httpx.post(f"{gw.base}/v1/runs/{run_id}/cancel", headers=HEADERS, timeout=30)
+    assert r.status_code == 202, r.text
+    gw.wait(run_id, lambda rec: rec["status"] != "running", timeout_s=120)
+    events = gw.events(run_id)
+    assert events[-1]["kind"] == "run_finished"
+    assert events[-1]["data"]["result"]["status"] == "cancelled"
+    assert gw.record(run_id)["status"] == "cancelled"
+    again = httpx.post(f"{gw.base}/v1/runs/{run_id}/cancel", headers=HEADERS, timeout=30)
+    assert again.status_code == 409
