@@ -22,6 +22,7 @@ serve: setup
 lint: setup
 	$(BIN)/ruff check .
 	$(BIN)/mypy proto services clients
+	$(BIN)/pytest -q -p no:cacheprovider tests/unit/test_layering.py
 
 test: lint
 	$(BIN)/pytest

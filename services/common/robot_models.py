@@ -307,10 +307,24 @@ def combined_srdf(facts: RobotFacts) -> Path:
     return cached_file(facts.name, ".srdf", combined_srdf_text(facts))
 
 
+def urdf_path(facts: RobotFacts) -> Path:
+    """The URDF every world loads: the wheel's own file, or the generated arm +
+    gripper file (absolute mesh paths) for a robot with a modelled gripper."""
+    if facts.gripper is None:
+        return robots_share_dir() / facts.urdf
+    return combined_urdf(facts)
+
+
+def srdf_path(facts: RobotFacts) -> Path:
+    if facts.gripper is None:
+        return robots_share_dir() / facts.srdf
+    return combined_srdf(facts)
+
+
 @functools.cache
 def resolved_urdf(facts: RobotFacts) -> Path:
     """A URDF of `facts` with absolute mesh paths (what PyBullet needs): the combined
     file itself for a robot with a modelled gripper, else a patched copy of the wheel's."""
     if facts.gripper is not None:
         return combined_urdf(facts)
-    return cached_file(facts.name, ".urdf", resolve_packages(facts.urdf_path().read_text()))
+    return cached_file(facts.name, ".urdf", resolve_packages(urdf_path(facts).read_text()))

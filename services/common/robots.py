@@ -3,7 +3,8 @@
 The same URDF feeds Pinocchio/coal (reasoner, motion planner) and PyBullet
 (simulator), so the planned and the simulated robot are the same robot. For an arm the
 wheel ships without a hand (the UR5), the gripper is described here and
-`services.common.robot_models` writes the combined arm + gripper URDF from it.
+`services.common.robot_models` writes the combined arm + gripper URDF from it and says
+which file each world loads (`urdf_path`, `srdf_path`).
 """
 
 from __future__ import annotations
@@ -80,23 +81,6 @@ class RobotFacts:
     max_acceleration: tuple[float, ...]
     # A gripper modelled by this project, for an arm URDF that has none.
     gripper: ParallelGripper | None = None
-
-    def urdf_path(self) -> Path:
-        """The URDF every world loads: the wheel's own file, or the generated arm +
-        gripper file (absolute mesh paths) for a robot with a modelled gripper."""
-        if self.gripper is None:
-            return robots_share_dir() / self.urdf
-        # Imported here: robot_models builds on the types of this module.
-        from services.common.robot_models import combined_urdf
-
-        return combined_urdf(self)
-
-    def srdf_path(self) -> Path:
-        if self.gripper is None:
-            return robots_share_dir() / self.srdf
-        from services.common.robot_models import combined_srdf
-
-        return combined_srdf(self)
 
 
 PANDA = RobotFacts(

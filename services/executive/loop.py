@@ -52,7 +52,7 @@ from services.executive.state import (
     predicted_world,
     support_of,
 )
-from services.geometry.transforms import axis_tilt
+from services.geometry.poses import axis_tilt
 
 EMPTY_TRAJECTORY = Trajectory(t=[], q=[])
 

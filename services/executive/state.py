@@ -18,7 +18,7 @@ from proto.messages import (
     WorldState,
 )
 from proto.scene import Pose, Scene, Surface
-from services.geometry.transforms import axis_tilt
+from services.geometry.poses import axis_tilt
 
 # Objects this close (m) to where they were expected count as unmoved. Above what a
 # set-down and release shift a placed cylinder in the simulator (up to ~8 mm measured)

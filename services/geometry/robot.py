@@ -12,6 +12,7 @@ import numpy as np
 import numpy.typing as npt
 import pinocchio as pin
 
+from services.common.robot_models import srdf_path, urdf_path
 from services.common.robots import RobotFacts, robot_facts, robots_share_dir
 
 FloatArray = npt.NDArray[np.float64]
@@ -150,7 +151,7 @@ _LOAD_LOCK = threading.Lock()
 def load_robot(name: str = "panda") -> RobotModel:
     """The robot `name` (see services.common.robots); cached, loaded once per process.
 
-    The URDF is `facts.urdf_path()`: the wheel's file for the Panda (the simulator loads
+    The URDF is `urdf_path(facts)`: the wheel's file for the Panda (the simulator loads
     a copy with resolved mesh paths), the generated arm + gripper file for the UR5 (the
     very file the simulator loads).
     """
@@ -179,8 +180,8 @@ def _as_physics_collides(geometry: coal.CollisionGeometry) -> coal.CollisionGeom
 def _load(name: str) -> RobotModel:
     # Keyed on the name alone, so load_robot() and load_robot("panda") share one model.
     facts = robot_facts(name)
-    urdf = facts.urdf_path()
-    srdf = facts.srdf_path()
+    urdf = urdf_path(facts)
+    srdf = srdf_path(facts)
     model, collision_model, _visual = pin.buildModelsFromUrdf(
         str(urdf), package_dirs=[str(robots_share_dir())]
     )

@@ -41,10 +41,3 @@ def position_distance(a: Pose, b: Pose) -> float:
 def rotation_distance(a: pin.SE3, b: pin.SE3) -> float:
     """The angle (rad) of the rotation taking a's orientation to b's."""
     return float(np.linalg.norm(pin.log3(a.rotation.T @ b.rotation)))
-
-
-def axis_tilt(a: Pose, b: Pose) -> float:
-    """The angle (rad) between the z axes of two poses (a cylinder's axis)."""
-    za = pose_to_se3(a).rotation[:, 2]
-    zb = pose_to_se3(b).rotation[:, 2]
-    return float(math.acos(max(-1.0, min(1.0, float(za @ zb)))))

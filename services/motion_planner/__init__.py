@@ -1,13 +1,13 @@
 """The motion planner: collision-free joint paths (OMPL RRT-Connect), shortcutting and
 time parameterisation of the approach, engage and retreat of one action."""
 
-from services.motion_planner.core import MotionStats, plan_motion, plan_motion_with_stats
-from services.motion_planner.rrt import PlanOutcome, plan_path, solve
-from services.motion_planner.timing import (
+from services.geometry.timing import (
     blended_parameterize,
     segment_duration,
     time_parameterize,
 )
+from services.motion_planner.core import MotionStats, plan_motion, plan_motion_with_stats
+from services.motion_planner.rrt import PlanOutcome, plan_path, solve
 
 __all__ = [
     "MotionStats",

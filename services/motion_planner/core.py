@@ -40,6 +40,12 @@ from services.geometry.collision import SELF, CollisionWorld
 from services.geometry.ik import LOCAL_OPTIONS, IkSolver
 from services.geometry.lift import clear_tool_z, highest_top
 from services.geometry.robot import RobotModel, load_robot
+from services.geometry.timing import (
+    blended_parameterize,
+    curve_parameterize,
+    segment_duration,
+    time_parameterize,
+)
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner import clearance as room
 from services.motion_planner import rrt
@@ -53,12 +59,6 @@ from services.motion_planner.smoothing import (
     path_is_valid,
     segment_is_valid,
     shortcut,
-)
-from services.motion_planner.timing import (
-    blended_parameterize,
-    curve_parameterize,
-    segment_duration,
-    time_parameterize,
 )
 
 CHECK_STEP = DEFAULT_CHECK_STEP

@@ -11,7 +11,7 @@ import numpy as np
 from proto.messages import Action, ActionGeometry, Failure
 from services.geometry.ik import LOCAL_OPTIONS, IkOptions, IkSolver
 from services.geometry.robot import FloatArray, RobotModel
-from services.motion_planner.timing import segment_duration
+from services.geometry.timing import segment_duration
 
 Reason = Literal["obstructed", "unreachable", "no_placement", "no_path", "not_held"]
 

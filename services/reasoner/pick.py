@@ -13,6 +13,7 @@ from proto.scene import Cylinder, MovableObject
 from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
 from services.geometry.lift import clear_tool_z, highest_top, vertical_leg
+from services.geometry.poses import axis_tilt
 from services.geometry.robot import FloatArray, as_arm_q
 from services.geometry.segments import (
     DEFAULT_CHECK_STEP as STEP,
@@ -23,7 +24,6 @@ from services.geometry.segments import (
     segment_is_valid,
 )
 from services.geometry.transforms import (
-    axis_tilt,
     pose_to_se3,
     position_distance,
     se3_to_pose,

@@ -11,12 +11,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from services.common.robot_models import resolve_packages, resolved_urdf
+from services.common.robot_models import resolve_packages, resolved_urdf, urdf_path
 from services.common.robots import RobotFacts
 
 
 def patched_urdf_text(robot: RobotFacts) -> str:
-    return resolve_packages(robot.urdf_path().read_text())
+    return resolve_packages(urdf_path(robot).read_text())
 
 
 def pybullet_urdf(robot: RobotFacts) -> Path:

@@ -9,7 +9,7 @@ import math
 
 from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
-from services.geometry.transforms import axis_tilt
+from services.geometry.poses import axis_tilt
 from services.simulator import Simulator
 from tests.e2e.test_knocked_over import _pick_and_place
 from tests.e2e.test_solve import _solve

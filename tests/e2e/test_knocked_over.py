@@ -20,7 +20,7 @@ from proto.messages import (
 from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
 from services.executive.state import observed_world
-from services.geometry.transforms import axis_tilt
+from services.geometry.poses import axis_tilt
 from services.motion_planner.core import plan_motion
 from services.reasoner.core import check
 from services.simulator import Simulator

@@ -35,7 +35,8 @@ from clients.bench.runner import (
 from clients.local import LocalStack
 from proto.messages import RunResult, Timing
 
-PAPER_TEXT = Path("/work/shared/paper/rh-tamp-paper.txt")
+# shared/ lies beside the checkout (the developers' and CI's layout).
+PAPER_TEXT = Path(__file__).resolve().parents[3] / "shared" / "paper" / "rh-tamp-paper.txt"
 TWO = ["clutter_table/15/problem_0", "clutter_table/15/problem_1"]
 
 
@@ -279,7 +280,6 @@ def test_report_of_an_empty_file_is_a_clear_error(tmp_path: Path) -> None:
         write_report(f)
 
 
-@pytest.mark.skipif(not PAPER_TEXT.exists(), reason="the paper's text is not on this machine")
 def test_paper_numbers_match_the_paper_text() -> None:
     lines = PAPER_TEXT.read_text().splitlines()
     for table in TABLES:

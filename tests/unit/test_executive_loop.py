@@ -41,10 +41,17 @@ def _act(name: str, obj: str) -> Action:
     return Action(name=name, args=[obj, "table"])
 
 
-def _object_1_in_the_way(i: int, a: Action, geometry: list[ActionGeometry]) -> CheckReply:
-    """A scripted check's answer: object_1 obstructs the pick of object_0 at `a`."""
+def _object_1_in_the_way(
+    i: int, a: Action, geometry: list[ActionGeometry], obstructors: tuple[str, ...] = ("object_1",)
+) -> CheckReply:
+    """A scripted check's answer: object_1 (or `obstructors`) obstruct the pick of
+    object_0 at `a`."""
     fail = Failure(
-        action_index=i, action=a, reason="obstructed", obstructors=["object_1"], target="object_0"
+        action_index=i,
+        action=a,
+        reason="obstructed",
+        obstructors=list(obstructors),
+        target="object_0",
     )
     return CheckReply(geometry=geometry, failure=fail)
 
@@ -58,12 +65,22 @@ def _bound(a: Action, placement: Pose | None, object_pose: Pose) -> ActionGeomet
 
 
 class ScriptedWorld:
-    """object_1 blocks object_0 until it is moved; `bump` moves object_5 once."""
+    """object_1 (or each of `blockers`) blocks object_0 until it is moved; `bump`
+    moves object_5 once."""
 
-    def __init__(self, bump_after: int | None = None) -> None:
+    def __init__(
+        self,
+        bump_after: int | None = None,
+        blockers: tuple[str, ...] = ("object_1",),
+        seeded: bool = False,
+    ) -> None:
         self.poses = {o.id: o.pose for o in SCENE.objects}
+        self.blockers = blockers
+        self.seeded = seeded
         self.holding: str | None = None
         self.plans: list[PlanRequest] = []
+        self.check_requests: list[CheckRequest] = []
+        self.placed: list[tuple[float, float, float]] = []  # where set-downs were bound
         self.executed: list[str] = []
         self.bump_after = bump_after
 
@@ -82,13 +99,20 @@ class ScriptedWorld:
         )
 
     def check(self, req: CheckRequest) -> CheckReply:
+        self.check_requests.append(req)
         poses = {o.id: o.pose for o in req.state.scene.objects}
         out: list[ActionGeometry] = []
         for i, a in enumerate(req.actions):
             obj = a.args[0]
-            if a.name == "pick" and obj == "object_0" and poses["object_1"].xyz[0] > 0.5:
-                return _object_1_in_the_way(i, a, out)
-            placement = Pose(xyz=(0.3, 0.3, 0.096)) if a.name == "place" else None
+            in_way = tuple(b for b in self.blockers if poses[b].xyz[0] > 0.5)
+            if a.name == "pick" and obj == "object_0" and in_way:
+                return _object_1_in_the_way(i, a, out, in_way)
+            # Seeded, where a set-down goes depends on the request's seed, as a
+            # sampler's does.
+            spot = (0.3 + (0.01 * (req.seed % 7) if self.seeded else 0.0), 0.3, 0.096)
+            placement = Pose(xyz=spot) if a.name == "place" else None
+            if placement:
+                self.placed.append(placement.xyz)
             if placement:
                 poses[obj] = placement
             out.append(_bound(a, placement, poses[obj]))
@@ -151,18 +175,32 @@ def test_obstruction_is_learned_then_cleared() -> None:
 
 
 def test_horizon_one_executes_without_seeing_the_blockage_ahead() -> None:
-    result, events = _run(ScriptedWorld(), horizon=1)
+    world = ScriptedWorld()
+    result, events = _run(world, horizon=1)
     assert result.status == "succeeded"
-    assert [k for k, _ in events].count("horizon_check") >= 4
+    # Every check saw exactly one action: the window never reached past the next one.
+    assert world.check_requests and all(len(c.actions) == 1 for c in world.check_requests)
+    assert [k for k, _ in events].count("horizon_check") == len(world.check_requests) >= 4
 
 
 def test_mismatch_triggers_replan_with_cleared_knowledge() -> None:
-    world = ScriptedWorld(bump_after=1)
-    result, events = _run(world, horizon=2)
+    # Two blockers: lifting object_1 ends its own obstruction, object_2's stays known.
+    world = ScriptedWorld(bump_after=1, blockers=("object_1", "object_2"))
+    seen: list[tuple[EventKind, str, list[str]]] = []
+    run = Run(
+        "r",
+        SCENE,
+        RunSettings(horizon=2),
+        world,
+        lambda kind, msg, _it, _data: seen.append((kind, msg, [str(f) for f in run.kb.facts])),
+    )
+    result = run.run()
     assert result.status == "succeeded"
-    assert any(k == "mismatch" and "object_5 moved" in m for k, m in events)
-    # After the mismatch the knowledge base was cleared: that plan had no obstructs.
-    assert any(not [f for f in p.init if f.name == "obstructs"] for p in world.plans[1:])
+    at = next(i for i, (k, m, _) in enumerate(seen) if k == "mismatch" and "object_5 moved" in m)
+    # Known when the mismatch was seen, forgotten by the re-plan that answers it.
+    assert "(obstructs object_2 object_0)" in seen[at][2]
+    replan = next(s for s in seen[at:] if s[0] == "replan")
+    assert replan[2] == []
 
 
 def test_baseline_plans_everything_before_executing() -> None:
@@ -175,9 +213,15 @@ def test_baseline_plans_everything_before_executing() -> None:
 
 
 def test_same_seed_same_decisions() -> None:
-    a, _ = _run(ScriptedWorld(bump_after=2), horizon=2, seed=3)
-    b, _ = _run(ScriptedWorld(bump_after=2), horizon=2, seed=3)
+    a_world, b_world, c_world = (ScriptedWorld(2, seeded=True) for _ in range(3))
+    a, _ = _run(a_world, horizon=2, seed=3)
+    b, _ = _run(b_world, horizon=2, seed=3)
+    c, _ = _run(c_world, horizon=2, seed=4)
     assert a.actions == b.actions and a.replans == b.replans
+    assert [r.seed for r in a_world.check_requests] == [r.seed for r in b_world.check_requests]
+    assert a_world.placed == b_world.placed
+    # The seed reaches the samplers: another seed draws other seeds for them.
+    assert [r.seed for r in a_world.check_requests] != [r.seed for r in c_world.check_requests]
 
 
 def test_mismatch_tolerance_separates_noise_from_moves() -> None:
@@ -304,6 +348,7 @@ class PlacementInTheWay(ScriptedWorld):
     def __init__(self) -> None:
         super().__init__()
         self.checks: list[CheckRequest] = []
+        self.placed: list[tuple[float, float, float]] = []  # where set-downs were bound
 
     def plan(self, req: PlanRequest) -> PlanReply:
         self.plans.append(req)
@@ -354,6 +399,7 @@ class NoPathOnce(ScriptedWorld):
         super().__init__()
         self.motions: list[MotionRequest] = []
         self.checks: list[CheckRequest] = []
+        self.placed: list[tuple[float, float, float]] = []  # where set-downs were bound
 
     def check(self, req: CheckRequest) -> CheckReply:
         self.checks.append(req)
@@ -532,6 +578,7 @@ class TurnsInTheHand(ScriptedWorld):
     def __init__(self) -> None:
         super().__init__()
         self.checks: list[CheckRequest] = []
+        self.placed: list[tuple[float, float, float]] = []  # where set-downs were bound
         self.carrying = False
 
     def check(self, req: CheckRequest) -> CheckReply:

@@ -17,6 +17,7 @@ from services.geometry import grasps
 from services.geometry.collision import SAFETY_MARGIN, CollisionWorld
 from services.geometry.ik import LOCAL_OPTIONS, IkSolver
 from services.geometry.robot import load_robot
+from services.geometry.timing import curve_parameterize, segment_duration
 from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.motion_planner import (
     blended_parameterize,
@@ -38,7 +39,6 @@ from services.motion_planner.smoothing import (
     segment_is_valid,
     shortcut,
 )
-from services.motion_planner.timing import curve_parameterize, segment_duration
 
 FINE = 0.002  # rad: a much finer re-check than the planner's own 0.02
 

@@ -16,8 +16,8 @@ from services.common.scenarios import load_scene
 from services.geometry import grasps
 from services.geometry.collision import CollisionWorld
 from services.geometry.robot import RobotModel, load_robot
+from services.geometry.timing import segment_duration
 from services.geometry.transforms import pose_to_se3, se3_to_pose
-from services.motion_planner.timing import segment_duration
 from services.reasoner.context import ReasonerOptions
 from services.reasoner.core import check
 

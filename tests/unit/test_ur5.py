@@ -19,7 +19,7 @@ from pybullet_utils.bullet_client import BulletClient
 from proto.messages import Action, CheckRequest, CreateWorld, ExecuteRequest, RunRef, Trajectory
 from proto.messages import WorldState as State
 from proto.scene import Cylinder, Goal, MovableObject, Pose, RobotSpec, Scene
-from services.common.robot_models import gripper_links
+from services.common.robot_models import gripper_links, urdf_path
 from services.common.robots import UR5, ParallelGripper, robot_facts
 from services.common.scenarios import load_scene
 from services.geometry import grasps
@@ -75,7 +75,7 @@ def home_state(scene: Scene) -> State:
 def test_combined_urdf_is_the_arm_plus_a_gripper_with_resolved_meshes(
     robot: RobotModel,
 ) -> None:
-    path = UR5.urdf_path()
+    path = urdf_path(UR5)
     assert pybullet_urdf(UR5) == path  # PyBullet loads the very file Pinocchio does
     text = path.read_text()
     assert "package://" not in text
