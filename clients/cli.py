@@ -5,22 +5,19 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import queue
 import sys
 import threading
-import time
 import uuid
 from pathlib import Path
 
 from pydantic import ValidationError
 
 from clients.local import LocalStack
+from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
 from clients.supervisor import Interrupted, stop_on_signals
-from proto.keys import events_key
 from proto.messages import (
     GRASPS_FROM_ABOVE_CHOICES,
     Horizon,
-    RunAccepted,
     RunEvent,
     RunRequest,
     RunResult,
@@ -78,43 +75,31 @@ def solve(
     """Start every service locally, run one problem; its result and each service's pid."""
     scene = scene_for(request)
     run_id = uuid.uuid4().hex[:12]
-    events: queue.Queue[RunEvent] = queue.Queue()
     say = (lambda _s: None) if as_json else (lambda s: print(s, file=out, flush=True))  # type: ignore[call-overload]
+
+    def on_event(ev: RunEvent) -> None:
+        if events_file is not None:
+            with events_file.open("a") as f:
+                f.write(ev.model_dump_json() + "\n")
+        line = _progress_line(ev)
+        if line:
+            say(line)
+
     with (
         LocalStack(log_dir=log_dir, secure=secure) as stack,
         open_session(stack.bus) as session,
     ):
-        client = Client(session, stack.namespace)
-        say(f"starting services (logs in {stack.log_dir}) ...")
-        stack.wait_ready(client)
-        processes = {s: client.ping(s).pid for s in stack.services}
-        sub = session.declare_subscriber(
-            events_key(stack.namespace, run_id),
-            lambda s: events.put(RunEvent.model_validate_json(s.payload.to_bytes())),
-        )
-        client.call(
-            "executive",
-            "start",
-            StartRun(run_id=run_id, request=request, scene=scene),
-            RunAccepted,
-        )
-        deadline = time.monotonic() + request.time_limit_s + 120
-        result: RunResult | None = None
-        while result is None:
-            try:
-                ev = events.get(timeout=max(0.1, deadline - time.monotonic()))
-            except queue.Empty:
-                result = RunResult(run_id=run_id, status="failed", message="no final event")
-                break
-            if events_file is not None:
-                with events_file.open("a") as f:
-                    f.write(ev.model_dump_json() + "\n")
-            line = _progress_line(ev)
-            if line:
-                say(line)
-            if ev.kind == "run_finished":
-                result = RunResult.model_validate(ev.data["result"])
-        sub.undeclare()
+        runs = RunClient(session, stack.namespace)
+        try:
+            say(f"starting services (logs in {stack.log_dir}) ...")
+            stack.wait_ready(runs.client)
+            processes = {s: runs.client.ping(s).pid for s in stack.services}
+            executive = runs.start(StartRun(run_id=run_id, request=request, scene=scene))
+            result = runs.follow(
+                run_id, executive, request.time_limit_s + FINAL_EVENT_SLACK_S, on_event
+            )
+        finally:
+            runs.close()
     return result, processes
 
 

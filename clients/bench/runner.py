@@ -28,14 +28,11 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from clients.bench.grid import Trial, trial_key
 from clients.local import LocalStack
-from proto.keys import events_key
-from proto.messages import Ack, RunAccepted, RunEvent, RunRef, RunResult, StartRun
-from services.common.bus import Client, ServiceError
+from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
+from proto.messages import RunEvent, RunResult, StartRun
+from services.common.bus import ServiceError
+from services.common.config import open_session
 from services.common.scenarios import scene_for
-
-# Past the run's own time bound, how long to wait for its final event before giving up
-# on it (a run checks its bound between iterations, and one iteration can take a while).
-FINAL_EVENT_SLACK_S = 120.0
 
 
 class TrialRecord(BaseModel):
@@ -424,40 +421,27 @@ def _signals_held() -> Iterator[None]:
             signal.signal(s, h)
 
 
-@dataclass
-class _Waiter:
-    done: threading.Event
-    result: RunResult | None = None
-    unavailable: int = 0
-
-
 class StackSubmitter:
     """A local deployment for the whole bench; `submit` runs one trial on it (blocking).
 
-    One subscriber on every run's events routes each `run_finished` to the trial
-    waiting for it, so trials in flight share one session.
+    Trials in flight share one session and one `RunClient`, which follows each run
+    through its executive's history (clients/run_client.py).
     """
 
     def __init__(self, layout: Layout, log_dir: Path | None = None) -> None:
         self.layout = layout
         self.stack = LocalStack(log_dir=log_dir, replicas=layout.stack_replicas())
-        self._waiters: dict[str, _Waiter] = {}
-        self._lock = threading.Lock()
         self._session: zenoh.Session | None = None
-        self._client: Client | None = None
-        self._sub: zenoh.Subscriber[None] | None = None
+        self._runs: RunClient | None = None
         self._closing = threading.Event()
         self.code_version = code_version()
 
     def __enter__(self) -> StackSubmitter:
         self.stack.__enter__()
         try:
-            self._session = zenoh.open(self.stack.bus.zenoh_config())
-            self._client = Client(self._session, self.stack.namespace)
-            self._sub = self._session.declare_subscriber(
-                events_key(self.stack.namespace, "*"), self._on_event
-            )
-            self.stack.wait_ready(self._client)
+            self._session = open_session(self.stack.bus)
+            self._runs = RunClient(self._session, self.stack.namespace)
+            self.stack.wait_ready(self._runs.client)
         except BaseException:
             self.__exit__(*sys.exc_info())
             raise
@@ -473,104 +457,58 @@ class StackSubmitter:
         # A second Ctrl-C (or a SIGTERM) during shut-down would orphan the services.
         with _signals_held():
             try:
-                if self._sub is not None:
-                    self._sub.undeclare()
-                    self._sub = None
+                if self._runs is not None:
+                    self._runs.close()
+                    self._runs = None
                 if self._session is not None:
                     self._session.close()
                     self._session = None
             finally:
                 self.stack.__exit__(exc_type, exc, tb)
 
-    def _on_event(self, sample: zenoh.Sample) -> None:
-        raw = sample.payload.to_bytes()
-        # Runs emit many events; only two kinds matter here, so skip parsing the rest.
-        final = b'"run_finished"' in raw
-        if not final and b'"service_unavailable"' not in raw:
-            return
-        try:
-            ev = RunEvent.model_validate_json(raw)
-        except ValidationError:
-            return
-        with self._lock:
-            w = self._waiters.get(ev.run_id)
-        if w is None:
-            return
-        if ev.kind == "service_unavailable":
-            w.unavailable += 1
-        elif ev.kind == "run_finished":
-            try:
-                w.result = RunResult.model_validate(ev.data["result"])
-            except (KeyError, ValidationError):
-                w.result = RunResult(run_id=ev.run_id, status="failed", message=ev.message)
-            w.done.set()
-
-    def _start(self, start: StartRun, patience_s: float = 60.0) -> None:
-        assert self._client is not None
-        deadline = time.monotonic() + patience_s
-        while True:
-            try:
-                self._client.call("executive", "start", start, RunAccepted)
-                return
-            except ServiceError as exc:
-                # "busy" is an executive at its run limit; another one may be free soon.
-                if exc.code != "unavailable" or time.monotonic() > deadline:
-                    raise
-                time.sleep(0.5)
-
     def submit(self, trial: Trial) -> TrialRecord:
-        assert self._client is not None
+        assert self._runs is not None
+        runs = self._runs
         request = trial.request()
         run_id = uuid.uuid4().hex[:12]
-        waiter = _Waiter(threading.Event())
-        with self._lock:
-            self._waiters[run_id] = waiter
+        unavailable = 0
+
+        def on_event(ev: RunEvent) -> None:
+            nonlocal unavailable
+            unavailable += ev.kind == "service_unavailable"
+
         started = time.time()
         t0 = time.monotonic()
         try:
-            try:
-                self._start(StartRun(run_id=run_id, request=request, scene=scene_for(request)))
-            except (ServiceError, ValueError) as exc:
-                result = RunResult(run_id=run_id, status="failed", message=f"not started: {exc}")
-            else:
-                result = self._wait(run_id, waiter, trial.time_limit_s + FINAL_EVENT_SLACK_S)
-        finally:
-            with self._lock:
-                self._waiters.pop(run_id, None)
+            start = StartRun(run_id=run_id, request=request, scene=scene_for(request))
+            executive = runs.start(start)
+        except (ServiceError, ValueError) as exc:
+            result = RunResult(run_id=run_id, status="failed", message=f"not started: {exc}")
+        else:
+            result = runs.follow(
+                run_id,
+                executive,
+                trial.time_limit_s + FINAL_EVENT_SLACK_S,
+                on_event,
+                check=self._check_alive,
+            )
         return record_for(
             trial,
             result,
             started,
             time.time(),
             time.monotonic() - t0,
-            waiter.unavailable,
+            unavailable,
             self.code_version,
         )
 
-    def _wait(self, run_id: str, waiter: _Waiter, patience_s: float) -> RunResult:
-        deadline = time.monotonic() + patience_s
-        while not waiter.done.wait(timeout=1.0):
-            if self._closing.is_set():
-                raise BenchAborted("the bench is shutting down")
-            dead = self.stack.exited()
-            if dead:
-                raise BenchAborted(
-                    f"service process(es) exited: {dead} (logs in {self.stack.log_dir})"
-                )
-            if time.monotonic() > deadline:
-                self._cancel(run_id)
-                return RunResult(
-                    run_id=run_id,
-                    status="failed",
-                    message=f"no run_finished event within {patience_s:.0f} s (cancelled)",
-                )
-        assert waiter.result is not None
-        return waiter.result
-
-    def _cancel(self, run_id: str) -> None:
-        """Cancel a run on whichever executive holds it (the others say they do not)."""
-        assert self._client is not None
-        for inst in self._client.instances("executive"):
-            with contextlib.suppress(ServiceError):
-                self._client.call("executive", "cancel", RunRef(run_id=run_id), Ack, instance=inst)
-                return
+    def _check_alive(self) -> None:
+        """Stops following a run when the bench shuts down or a service died (a bench
+        measures: a restarted service would skew its figures)."""
+        if self._closing.is_set():
+            raise BenchAborted("the bench is shutting down")
+        dead = self.stack.exited()
+        if dead:
+            raise BenchAborted(
+                f"service process(es) exited: {dead} (logs in {self.stack.log_dir})"
+            )
