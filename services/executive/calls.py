@@ -1,0 +1,102 @@
+"""The run's instrumented calls (`Calls`): events, timing, the seeds handed to the
+samplers, and the observe, check and motion calls to the workers, each timed and
+reported as an event."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from proto.messages import (
+    Action,
+    ActionGeometry,
+    CheckReply,
+    CheckRequest,
+    EventKind,
+    MotionReply,
+    MotionRequest,
+    RunRef,
+    WorldState,
+)
+from services.executive.run_state import RunState
+from services.executive.state import observed_world
+
+
+class Calls(RunState):
+    """The instrumented worker calls of a run (a part of `Run`)."""
+
+    # ------------------------------------------------------------ plumbing
+
+    def emit(self, kind: EventKind, message: str, **data: Any) -> None:
+        self._emit(kind, message, self.iteration, data)
+
+    @contextmanager
+    def _timed(self, field: str) -> Iterator[None]:
+        t = time.perf_counter()
+        try:
+            yield
+        finally:
+            setattr(self.timing, field, getattr(self.timing, field) + time.perf_counter() - t)
+
+    def _seed(self, salt: int = 0) -> int:
+        return (
+            self.settings.seed * 1_000_003 + self.iteration * 7919 + self._resets * 104_729 + salt
+        ) % (2**31)
+
+    def _observe(self) -> WorldState:
+        return observed_world(self.scene, self.w.observe(RunRef(run_id=self.run_id)))
+
+    def _check(self, world: WorldState, window: list[Action], start: int) -> CheckReply:
+        hints = [self.cache[str(a)] for a in window if str(a) in self.cache]
+        req = CheckRequest(
+            state=world,
+            actions=window,
+            hints=hints,
+            seed=self._seed(),
+            protected=sorted(self.protected),
+            grasps_from_above=self.from_above,
+        )
+        with self._timed("reasoning_s"):
+            reply = self.w.check(req)
+        for g in reply.geometry:
+            self.cache[str(g.action)] = g
+        self.emit(
+            "horizon_check",
+            f"actions {start + 1}..{start + len(window)}: "
+            + (
+                "feasible"
+                if reply.failure is None
+                else f"{reply.failure.reason} at {reply.failure.action}"
+            ),
+            start=start,
+            window=[str(a) for a in window],
+            feasible=len(reply.geometry),
+            failure=reply.failure.model_dump() if reply.failure else None,
+            cache_hits=reply.cache_hits,
+            ik_calls=reply.ik_calls,
+        )
+        return reply
+
+    def _motion(self, world: WorldState, g: ActionGeometry) -> MotionReply:
+        req = MotionRequest(
+            state=world,
+            geometry=g,
+            timeout_s=self.settings.motion_timeout_s,
+            attempts=self.settings.motion_attempts,
+            seed=self._seed(1),
+            velocity_scale=self.settings.velocity_scale,
+        )
+        with self._timed("motion_planning_s"):
+            reply = self.w.motion(req)
+        durations = [s.duration for s in (reply.approach, reply.engage, reply.retreat) if s]
+        self.emit(
+            "motion_plan",
+            f"{g.action}: {reply.status}",
+            action=str(g.action),
+            status=reply.status,
+            duration_s=sum(durations),
+            failure=reply.failure.model_dump() if reply.failure else None,
+        )
+        return reply
