@@ -67,7 +67,7 @@ def _pick_valid(
     support: tuple[str, ...],
     configs: PickConfigs,
 ) -> bool:
-    # The segments as the motion planner checks them (services.motion_planner.core):
+    # The segments as the motion planner checks them (services.motion_planner.segments):
     # engage ignores the target, the lift may let the object touch its support. Pre
     # and post end the free segments around them, so they are checked strictly.
     return (

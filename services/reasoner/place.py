@@ -1,159 +1,50 @@
-"""Binding place(obj, support) to a free spot: above-spot, release and back-off configurations."""
+"""Binding place(obj, support) to a free spot: above-spot, release and back-off configurations.
+
+This module holds the search over spots and yaws (`bind_place`); the spots and their
+scoring are in `services.reasoner.spots`, the configurations and their checks in
+`services.reasoner.set_down`."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from proto.messages import ActionGeometry, Failure, HeldObject
-from proto.scene import Box, Cylinder, MovableObject, Pose
+from proto.messages import ActionGeometry, Failure
+from proto.scene import Pose
 from services.geometry import grasps
-from services.geometry.collision import CollisionWorld
 from services.geometry.ik import IkOptions
-from services.geometry.robot import FloatArray, as_arm_q
-from services.geometry.segments import DEFAULT_CHECK_STEP as STEP
-from services.geometry.segments import segment_collisions, segment_is_valid
-from services.geometry.transforms import pose_to_se3, rotation_distance
+from services.geometry.robot import FloatArray
+from services.geometry.transforms import pose_to_se3
 from services.reasoner.blockage import Blockage, better, blockage
 from services.reasoner.context import BindContext, Quickest
 from services.reasoner.predicted import PredictedWorld, Support
+from services.reasoner.set_down import (
+    PlaceConfigs,
+    place_geometry,
+    place_hits,
+    place_valid,
+    placement_from_hint,
+)
+from services.reasoner.spots import (
+    candidate_spots,
+    footprint_radius,
+    spot_free,
+    standing_height,
+)
+
+__all__ = [
+    "REST_GAP",
+    "PlaceConfigs",
+    "bind_place",
+    "candidate_spots",
+    "footprint_radius",
+    "standing_height",
+]
 
 # A placed object is set down this far above the surface, as the scenario files do.
 REST_GAP = 0.001
-
-
-@dataclass(frozen=True)
-class PlaceConfigs:
-    pre_q: FloatArray
-    q: FloatArray
-    post_q: FloatArray
-    placement: Pose
-
-
-def footprint_radius(shape: Box | Cylinder) -> float:
-    if isinstance(shape, Cylinder):
-        return shape.radius
-    return 0.5 * math.hypot(shape.size[0], shape.size[1])
-
-
-def standing_height(shape: Box | Cylinder) -> float:
-    return shape.height if isinstance(shape, Cylinder) else shape.size[2]
-
-
-def _region(support: Support, margin: float) -> tuple[float, float, float, float]:
-    surface = support.surface
-    if surface.placement_region is not None:
-        return surface.placement_region
-    # Without a declared region: the top face, kept `margin` from its edges (axis
-    # aligned in the world; supports here are not rotated).
-    cx, cy, _ = surface.pose.xyz
-    hx, hy = surface.size[0] / 2.0 - margin, surface.size[1] / 2.0 - margin
-    if hx <= 0 or hy <= 0:
-        return (cx, cx, cy, cy)
-    return (cx - hx, cx + hx, cy - hy, cy + hy)
-
-
-def _gaps(xy: np.ndarray, radius: float, others: list[MovableObject]) -> np.ndarray:
-    """Surface-to-surface gap (m, in the plane) from each spot to its nearest neighbour."""
-    if not others:
-        return np.full(len(xy), np.inf)
-    centres = np.array([o.pose.xyz[:2] for o in others])
-    radii = np.array([footprint_radius(o.geometry) for o in others])
-    d = np.linalg.norm(xy[:, None, :] - centres[None, :, :], axis=2)
-    return np.asarray(np.min(d - radii[None, :] - radius, axis=1))
-
-
-def candidate_spots(
-    ctx: BindContext,
-    support: Support,
-    shape: Box | Cylinder,
-    others: list[MovableObject],
-    near: tuple[float, float] | None = None,
-) -> tuple[list[np.ndarray], list[str]]:
-    """Spots (x, y) to try, best first, and the objects that leave none when empty.
-
-    A spot keeps `placement_clearance` from every other object; among those, spots
-    far from the clutter come first (up to `open_space`), so the placed object does
-    not become the next obstruction, and then those near `near` (where the object was
-    picked), so the carry is short.
-    """
-    opts = ctx.options
-    radius = footprint_radius(shape)
-    if support.slot_pose is not None:
-        xy = np.array([support.slot_pose.xyz[:2]], dtype=np.float64)
-    else:
-        x0, x1, y0, y1 = _region(support, radius)
-        xy = np.column_stack(
-            [
-                ctx.rng.uniform(x0, x1, opts.placement_samples),
-                ctx.rng.uniform(y0, y1, opts.placement_samples),
-            ]
-        )
-    gaps = _gaps(xy, radius, others)
-    free = gaps >= opts.placement_clearance
-    carry = np.linalg.norm(xy - np.asarray(near), axis=1) if near is not None else None
-    if carry is not None and support.slot_pose is None:
-        free &= carry >= opts.min_carry
-    if ctx.avoid and support.slot_pose is None:
-        d = np.linalg.norm(xy[:, None, :] - np.array(ctx.avoid)[None, :, :], axis=2)
-        free &= np.min(d, axis=1) >= opts.avoid_radius
-    if not np.any(free):
-        blockers: list[str] = []
-        if support.slot_pose is not None:
-            centre = xy[0]  # the slot: name who stands too close to it
-            for o in others:
-                gap = float(np.linalg.norm(np.subtract(o.pose.xyz[:2], centre)))
-                if gap - footprint_radius(o.geometry) - radius < opts.placement_clearance:
-                    blockers.append(o.id)
-        return [], blockers
-    idx = np.flatnonzero(free)
-    score = np.minimum(gaps[idx], opts.open_space)
-    if carry is not None:
-        score = score - opts.carry_weight * carry[idx]
-    if opts.fan_weight > 0 and others:
-        # Behind the hand that picks an object come its wrist and forearm, low over the
-        # table: a spot within `fan_radius` of an object, on its side towards the
-        # robot, is where the placed object would be the next obstruction.
-        base = np.asarray(ctx.base_xy)
-        centres = np.array([o.pose.xyz[:2] for o in others])
-        rel = xy[idx][:, None, :] - centres[None, :, :]
-        near_it = np.linalg.norm(rel, axis=2) < opts.fan_radius
-        facing = np.einsum("skd,kd->sk", rel, base[None, :] - centres) > 0
-        score = score - opts.fan_weight * np.sum(near_it & facing, axis=1)
-        # Those spots are mostly behind the clutter, and the far ones have few yaws
-        # the arm reaches: tried last, they cost no IK while a nearer one does.
-        far = np.linalg.norm(xy[idx] - base[None, :], axis=1) > opts.comfortable_reach
-        score = score - far * 1.0
-    # The arm reaches an object over the strip from its base to it; a spot there would
-    # make the placed object the next obstruction: of the goal's object above all.
-    if ctx.corridor_to is not None:
-        score = score - _in_strips(ctx, xy[idx], (ctx.corridor_to,)) * 1.0
-    if ctx.later_picks and opts.later_pick_weight > 0:
-        score = score - _in_strips(ctx, xy[idx], ctx.later_picks) * opts.later_pick_weight
-    order = idx[np.argsort(-score, kind="stable")]
-    return [xy[i] for i in order[: opts.max_spots]], []
-
-
-def _in_strips(
-    ctx: BindContext, p: np.ndarray, targets: tuple[tuple[float, float], ...]
-) -> np.ndarray:
-    """Whether each point in `p` lies within `corridor_half_width` of the strip from
-    the robot base to any of `targets`."""
-    base = np.asarray(ctx.base_xy)
-    inside = np.zeros(len(p), dtype=bool)
-    for target in targets:
-        inside |= _segment_distance(p, base, np.asarray(target)) < ctx.options.corridor_half_width
-    return inside
-
-
-def _segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distance of each point in `p` (n x 2) to the segment a-b."""
-    ab = b - a
-    s = np.clip(((p - a) @ ab) / max(float(ab @ ab), 1e-12), 0.0, 1.0)
-    return np.asarray(np.linalg.norm(p - (a + s[:, None] * ab), axis=1))
 
 
 def _ordered_yaws(
@@ -179,81 +70,6 @@ def _ordered_yaws(
     return sorted(yaws, key=facing), sorted(between, key=facing)
 
 
-def _place_valid(
-    holding: CollisionWorld, released: CollisionWorld, obj_id: str, surface_id: str,
-    configs: PlaceConfigs,
-) -> bool:
-    # The segments as the motion planner checks them (services.motion_planner.core):
-    # the set-down may let the held object touch its surface, the back-off ignores the
-    # released object.
-    released.set_object_pose(obj_id, configs.placement)
-    return (
-        holding.is_valid(configs.pre_q)
-        and released.is_valid(configs.post_q)
-        and segment_is_valid(
-            lambda q: holding.is_valid(q, held_may_touch=(surface_id,)),
-            configs.pre_q, configs.q, STEP,
-        )
-        and segment_is_valid(
-            lambda q: released.is_valid(q, ignore=(obj_id,)), configs.q, configs.post_q, STEP
-        )
-    )
-
-
-def _place_hits(
-    holding: CollisionWorld, released: CollisionWorld, obj_id: str, surface_id: str,
-    configs: PlaceConfigs,
-) -> set[str]:
-    released.set_object_pose(obj_id, configs.placement)
-    hits = holding.collisions(configs.pre_q)
-    hits |= segment_collisions(
-        lambda q: holding.collisions(q, held_may_touch=(surface_id,)),
-        configs.pre_q, configs.q, STEP,
-    )
-    hits |= segment_collisions(
-        lambda q: released.collisions(q, ignore=(obj_id,)), configs.q, configs.post_q, STEP
-    )
-    return hits | released.collisions(configs.post_q)
-
-
-def _spot_free(
-    ctx: BindContext, placement: Pose, shape: Box | Cylinder, others: list[MovableObject]
-) -> bool:
-    xy = np.array([placement.xyz[:2]], dtype=np.float64)
-    gap = _gaps(xy, footprint_radius(shape), others)
-    return bool(gap[0] >= ctx.options.placement_clearance)
-
-
-def _from_hint(
-    ctx: BindContext, predicted: PredictedWorld, obj: MovableObject, held: HeldObject,
-    holding: CollisionWorld, released: CollisionWorld, surface_id: str,
-) -> ActionGeometry | None:
-    """A cached placement of the same action, reused while the grasp is the same and the
-    spot and the three configurations are still free."""
-    opts = ctx.options
-    grasp = pose_to_se3(held.grasp)
-    others = predicted.others(obj.id)
-    for i, hint in enumerate(ctx.hints):
-        if hint.action != ctx.action or hint.object_id != obj.id or hint.placement is None:
-            continue
-        hint_grasp = pose_to_se3(hint.grasp)
-        shift = float(np.linalg.norm(hint_grasp.translation - grasp.translation))
-        turn = rotation_distance(hint_grasp, grasp)
-        if shift > opts.hint_position_tolerance or turn > opts.hint_rotation_tolerance:
-            continue
-        if not _spot_free(ctx, hint.placement, obj.geometry, others):
-            continue
-        configs = PlaceConfigs(
-            pre_q=as_arm_q(hint.pre_q, ctx.robot, f"hints[{i}].pre_q"),
-            q=as_arm_q(hint.q, ctx.robot, f"hints[{i}].q"),
-            post_q=as_arm_q(hint.post_q, ctx.robot, f"hints[{i}].post_q"),
-            placement=hint.placement,
-        )
-        if _place_valid(holding, released, obj.id, surface_id, configs):
-            return hint.model_copy(deep=True)
-    return None
-
-
 def bind_place(
     ctx: BindContext, predicted: PredictedWorld, obj_id: str, support: Support
 ) -> tuple[ActionGeometry | Failure, PlaceConfigs | None]:
@@ -273,7 +89,7 @@ def bind_place(
     surface_id = support.surface.id
     holding = predicted.collision_world(held)
     released = predicted.collision_world(None)
-    hinted = _from_hint(ctx, predicted, obj, held, holding, released, surface_id)
+    hinted = placement_from_hint(ctx, predicted, obj, held, holding, released, surface_id)
     # From where the carry starts; a spot's yaws are compared, not spots (the first
     # spot with a valid yaw is taken). A hint too slow to keep names the first spot
     # below, so it is compared with that spot's other yaws.
@@ -299,7 +115,7 @@ def bind_place(
             and hint.object_id == obj_id
             and hint.placement is not None
             and support.slot_pose is None
-            and _spot_free(ctx, hint.placement, shape, others)
+            and spot_free(ctx, hint.placement, shape, others)
         ):
             spots.insert(0, np.array(hint.placement.xyz[:2], dtype=np.float64))
             break
@@ -349,9 +165,9 @@ def bind_place(
         if pre_q is None or post_q is None:
             return None
         configs = PlaceConfigs(pre_q=pre_q, q=at, post_q=post_q, placement=placement)
-        if q is not None and _place_valid(holding, released, obj_id, surface_id, configs):
+        if q is not None and place_valid(holding, released, obj_id, surface_id, configs):
             return configs
-        hits = _place_hits(holding, released, obj_id, surface_id, configs)
+        hits = place_hits(holding, released, obj_id, surface_id, configs)
         return blockage(hits, object_ids, {obj_id}, order)
 
     def hand_hits(tool: pin.SE3) -> set[str]:
@@ -431,7 +247,7 @@ def bind_place(
         if quickest.best is not None:
             if hinted is not None and quickest.best_is_hint():
                 return hinted, quickest.best
-            return _geometry(ctx, obj, held, quickest.best), quickest.best
+            return place_geometry(ctx, obj, held, quickest.best), quickest.best
         if failures and not reached and support.slot_pose is None and opts.reach_deferral:
             # No yaw of this spot had an IK solution: the arm does not reach this far
             # out with this grasp, over the headings it tried. Spots as far out wait
@@ -446,7 +262,7 @@ def bind_place(
     for placement, tool, order in skipped:
         outcome = attempt(placement, tool, order)
         if isinstance(outcome, PlaceConfigs):  # a contact within the check's slack
-            return _geometry(ctx, obj, held, outcome), outcome
+            return place_geometry(ctx, obj, held, outcome), outcome
         if outcome is not None and better(outcome, best):
             best = outcome
 
@@ -461,18 +277,3 @@ def bind_place(
         "no_placement", support.id, blockers,
         message=f"{len(spots)} spots tried on {support.id}; {detail}",
     ), None
-
-
-def _geometry(
-    ctx: BindContext, obj: MovableObject, held: HeldObject, configs: PlaceConfigs
-) -> ActionGeometry:
-    return ActionGeometry(
-        action=ctx.action,
-        object_id=obj.id,
-        pre_q=[float(v) for v in configs.pre_q],
-        q=[float(v) for v in configs.q],
-        post_q=[float(v) for v in configs.post_q],
-        grasp=held.grasp.model_copy(),
-        placement=configs.placement,
-        object_pose=obj.pose.model_copy(),
-    )
