@@ -291,6 +291,9 @@ class StartRun(Message):
 class RunAccepted(Message):
     run_id: RunId
     executive: str = Field(description="the executive instance that holds the run")
+    holding: list[RunId] = Field(
+        default=[], description="every run this executive holds once it took this one"
+    )
 
 
 class Timing(Message):

@@ -75,6 +75,7 @@ class Executive:
             cancelled = threading.Event()
             self._runs[req.run_id] = cancelled
             self.history_log.open(req.run_id)
+            holding = sorted(self._runs)
         token = self._session.liveliness().declare_token(
             hold_key(self._ns, "executive", self._instance, req.run_id)
         )
@@ -84,7 +85,7 @@ class Executive:
             daemon=True,
             name=f"run-{req.run_id}",
         ).start()
-        return RunAccepted(run_id=req.run_id, executive=self._instance)
+        return RunAccepted(run_id=req.run_id, executive=self._instance, holding=holding)
 
     def cancel(self, req: RunRef) -> Ack:
         with self._lock:

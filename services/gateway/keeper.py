@@ -227,4 +227,10 @@ class RunKeeper:
                     return False
                 return h.known and self._store.set_running(run_id, executive, self._clock())
             return False
+        # A run this gateway still shows running there, which the executive no longer
+        # holds, has ended: its end is stored first, so the record never shows more
+        # runs on an executive than it holds.
+        for other, executive_of, _t in self._store.running():
+            if executive_of == accepted.executive and other not in accepted.holding:
+                self.sync(other, accepted.executive)
         return self._store.set_running(run_id, accepted.executive, self._clock())

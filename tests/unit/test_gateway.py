@@ -49,7 +49,7 @@ class Executives:
         self.active.add(req.run_id)
         self.events[req.run_id] = []
         self.emit(req.run_id, "run_started")
-        return RunAccepted(run_id=req.run_id, executive=executive)
+        return RunAccepted(run_id=req.run_id, executive=executive, holding=sorted(self.active))
 
     def emit(self, run_id: str, kind: str, **data: Any) -> None:
         evs = self.events[run_id]
@@ -204,10 +204,10 @@ def test_beyond_capacity_runs_wait_queued_in_order_and_a_full_queue_is_429(
     recs = {r["id"]: r for r in http.get("/v1/runs", headers=auth()).json()}
     assert [recs[i]["status"] for i in ids] == ["running", "running", "queued"]
     assert recs[ids[2]]["queue_position"] == 1
-    ex.finish(ids[0])
+    ex.finish(ids[0])  # no nudge: the gateway learns of the end from the next start
     keeper.tick()
-    keeper.tick()
-    assert http.get(f"/v1/runs/{ids[2]}", headers=auth()).json()["status"] == "running"
+    recs = {r["id"]: r for r in http.get("/v1/runs", headers=auth()).json()}
+    assert [recs[i]["status"] for i in ids] == ["succeeded", "running", "running"]
     assert [s.run_id for s in ex.started] == ids
 
 
