@@ -37,13 +37,6 @@ CALL_TIMEOUT_S = 5.0
 FINAL_EVENT_SLACK_S = 120.0
 
 
-def final_result(ev: RunEvent) -> RunResult:
-    try:
-        return RunResult.model_validate(ev.data["result"])
-    except (KeyError, ValueError):
-        return RunResult(run_id=ev.run_id, status="failed", message=ev.message)
-
-
 class RunClient:
     def __init__(self, session: zenoh.Session, namespace: str) -> None:
         self.client = Client(session, namespace)
@@ -114,7 +107,7 @@ class RunClient:
                     if on_event is not None:
                         on_event(ev)
                     if ev.kind == "run_finished":
-                        return final_result(ev)
+                        return ev.final_result()
                 if history.more:
                     continue
                 if check is not None:

@@ -352,6 +352,13 @@ class RunEvent(Message):
     message: str = ""
     data: dict[str, Any] = {}
 
+    def final_result(self) -> RunResult:
+        """The result a `run_finished` event carries (a failed one if it is unreadable)."""
+        try:
+            return RunResult.model_validate(self.data["result"])
+        except (KeyError, ValueError):
+            return RunResult(run_id=self.run_id, status="failed", message=self.message)
+
 
 class RunHistoryRequest(Message):
     run_id: RunId

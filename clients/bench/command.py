@@ -13,6 +13,7 @@ import sys
 import time
 from pathlib import Path
 
+from clients.bench.deployment import Layout, StackSubmitter
 from clients.bench.grid import (
     DEFAULT_MODES,
     PAPER_TIME_LIMIT_S,
@@ -25,8 +26,6 @@ from clients.bench.grid import (
 from clients.bench.report import write_report
 from clients.bench.runner import (
     BenchAborted,
-    Layout,
-    StackSubmitter,
     latest,
     load_records,
     pending,

@@ -21,9 +21,7 @@ import threading
 import time
 from collections.abc import Callable
 
-from pydantic import ValidationError
-
-from proto.messages import RunEvent, RunResult, StartRun
+from proto.messages import RunResult, StartRun
 from services.common.bus import ServiceError
 from services.common.scenarios import ScenarioError, scene_for
 from services.gateway.backend import Backend
@@ -31,14 +29,6 @@ from services.gateway.settings import GatewaySettings
 from services.gateway.store import RunStore
 
 log = logging.getLogger("rhtamp.gateway")
-
-
-def final_result(ev: RunEvent) -> RunResult:
-    """The result a `run_finished` event carries (a failed one if it is unreadable)."""
-    try:
-        return RunResult.model_validate(ev.data.get("result", {}))
-    except ValidationError:
-        return RunResult(run_id=ev.run_id, status="failed", message=ev.message)
 
 
 class RunKeeper:
@@ -126,11 +116,10 @@ class RunKeeper:
                 self._fail(run_id, f"executive {executive} is gone; the run was lost with it")
             return
         self._missing_since.pop(run_id, None)
-        if fetch or self._deadline_passed(run_id, started_at, now):
+        late = self._deadline_passed(run_id, started_at, now)
+        if fetch or late:
             self.sync(run_id, executive)
-        if self._store.status(run_id) == "running" and self._deadline_passed(
-            run_id, started_at, now
-        ):
+        if late and self._store.status(run_id) == "running":
             try:
                 self._backend.cancel(run_id, executive, self._settings.call_timeout_s)
             except ServiceError as exc:
@@ -164,7 +153,7 @@ class RunKeeper:
             self._store.append_events(run_id, history.events)
             for ev in history.events:
                 if ev.kind == "run_finished" and self._store.last_seq(run_id) >= ev.seq:
-                    result = final_result(ev)
+                    result = ev.final_result()
                     self._store.finish(run_id, result.model_copy(update={"run_id": run_id}))
             if not history.more or not history.events:
                 return

@@ -12,6 +12,7 @@ from typing import Any
 
 import pytest
 
+from clients.bench.deployment import Layout
 from clients.bench.grid import (
     Overrides,
     Trial,
@@ -24,7 +25,6 @@ from clients.bench.grid import (
 from clients.bench.paper import TABLE_2, TABLE_4, TABLES
 from clients.bench.report import benchmarks, render, write_report
 from clients.bench.runner import (
-    Layout,
     TrialRecord,
     latest,
     load_records,
