@@ -94,13 +94,15 @@ class RunStore:
     def recent(self, limit: int = 100, owner: str | None = None) -> list[RunRecord]:
         """The newest runs, all of them, or only `owner`'s."""
         where, args = ("WHERE owner = ?", [owner]) if owner is not None else ("", [])
+        # One lock for both reads: the list is one snapshot, so a run shown queued has
+        # its place and no run is counted both before and after it started.
         with self._lock:
             rows = self._db.execute(
                 f"SELECT {_COLUMNS} FROM runs {where} ORDER BY created_at DESC, rowid DESC "
                 "LIMIT ?",
                 (*args, limit),
             ).fetchall()
-        positions = {run_id: i + 1 for i, run_id in enumerate(self.queued())}
+            positions = {run_id: i + 1 for i, run_id in enumerate(self._queued_locked())}
         out = []
         for row in rows:
             rec = self._record(row)
@@ -112,9 +114,12 @@ class RunStore:
     def queued(self) -> list[str]:
         """Queued runs, the next to start first."""
         with self._lock:
-            rows = self._db.execute(
-                "SELECT id FROM runs WHERE status = 'queued' ORDER BY created_at, rowid"
-            ).fetchall()
+            return self._queued_locked()
+
+    def _queued_locked(self) -> list[str]:
+        rows = self._db.execute(
+            "SELECT id FROM runs WHERE status = 'queued' ORDER BY created_at, rowid"
+        ).fetchall()
         return [str(r[0]) for r in rows]
 
     def queue_position(self, run_id: str) -> int | None:

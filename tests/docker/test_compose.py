@@ -246,7 +246,12 @@ def test_runs_beyond_capacity_wait_queued_and_all_complete(stack: Stack) -> None
     deadline = time.monotonic() + 1500
     while len(finished) < len(ids):
         assert time.monotonic() < deadline, f"not all finished: {finished.keys()}"
-        recs = [stack.record(i) for i in ids]
+        # One list read is one snapshot of the store; eight record reads are not (a run
+        # may end and the next start between two of them).
+        listed = httpx.get(
+            f"{stack.base}/v1/runs", headers=stack.headers, params={"limit": 1000}, timeout=30
+        ).json()
+        recs = [r for r in listed if r["id"] in ids]
         most_running = max(most_running, sum(r["status"] == "running" for r in recs))
         for r in recs:
             if r["status"] == "queued":
