@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup demo test lint unit serve schemas clean images up secrets
+.PHONY: setup demo test lint unit serve schemas clean images up secrets results
 
 $(BIN)/rhtamp: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -26,6 +26,10 @@ lint: setup
 
 test: lint
 	$(BIN)/pytest
+
+# A result set of docs/results/plan.yaml (all of them without SET), resumable.
+results: setup
+	$(BIN)/rhtamp bench plan docs/results/plan.yaml $(if $(SET),--set $(SET))
 
 schemas: setup
 	$(BIN)/python -m proto.schemas_export

@@ -328,6 +328,23 @@ def sample_clutter(n: int, seed: int) -> list[tuple[float, float]]:
     return centres
 
 
+def generate_set(sizes: list[int], per_size: int, seed: int, out: Path) -> int:
+    """Instances drawn as the paper's were, `per_size` of each size, named after `out`'s
+    folder (`<out.name>/<n>/problem_<k>`); instance (n, k) is sampled with seed
+    `seed + 100 n + k`, so the set is the same wherever it is made again."""
+    count = 0
+    for n in sizes:
+        for k in range(per_size):
+            s = seed + 100 * n + k
+            name = f"{out.name}/{n}/problem_{k}"
+            scene = clutter_scene(
+                name, sample_clutter(n, s), source=f"sampled by rhtamp (n={n}, seed={s})"
+            )
+            dump_scene(scene, out / str(n) / f"problem_{k}.yaml")
+            count += 1
+    return count
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -344,6 +361,13 @@ def main(argv: list[str] | None = None) -> None:
     g.add_argument("n", type=int)
     g.add_argument("--seed", type=int, default=0)
     g.add_argument("--out", type=Path, required=True)
+    gs = sub.add_parser(
+        "generate-set", help="sample a named set of instances: OUT/<n>/problem_<k>.yaml"
+    )
+    gs.add_argument("--sizes", required=True, help="e.g. 20,25,30")
+    gs.add_argument("--per-size", type=int, required=True)
+    gs.add_argument("--seed", type=int, required=True, help="instance (n, k) uses seed+100n+k")
+    gs.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     if args.cmd == "convert":
         print(f"converted {convert_reference(args.reference, args.out)} instances")
@@ -352,6 +376,9 @@ def main(argv: list[str] | None = None) -> None:
     elif args.cmd == "convert-sort-clutter":
         convert_sort_clutter(args.reference, args.out)
         print(f"wrote {args.out}")
+    elif args.cmd == "generate-set":
+        sizes = [int(v) for v in args.sizes.split(",") if v.strip()]
+        print(f"wrote {generate_set(sizes, args.per_size, args.seed, args.out)} instances")
     else:
         scene = clutter_scene(
             f"clutter_table/generated/{args.n}_seed{args.seed}",

@@ -18,6 +18,7 @@ from clients.bench.grid import (
     DEFAULT_MODES,
     PAPER_TIME_LIMIT_S,
     Overrides,
+    Trial,
     expand,
     expand_scenarios,
     instance_index,
@@ -161,17 +162,29 @@ def _run(argv: list[str]) -> int:
             print(f"{t.scenario} {t.robot} {t.mode} seed {t.seed} ({t.benchmark})")
         print(f"{len(trials)} trials", file=sys.stderr)
         return 0
-    todo = pending(trials, latest(load_records(args.out)), args.retry_failed)
-    if not todo:
-        print(f"rhtamp bench: all {len(trials)} trials are in {args.out}", file=sys.stderr)
-        return _final_report(args, 0)
     command = "rhtamp bench " + " ".join(shlex.quote(a) for a in argv)
+    code = run_grid(trials, args.out, layout, command, args.retry_failed, args.log_dir)
+    return _final_report(args, code)
+
+
+def run_grid(
+    trials: list[Trial],
+    out: Path,
+    layout: Layout,
+    command: str,
+    retry_failed: bool = False,
+    log_dir: Path | None = None,
+) -> int:
+    """Run what `out` does not hold yet on one local deployment; the bench's exit code."""
+    todo = pending(trials, latest(load_records(out)), retry_failed)
+    if not todo:
+        print(f"rhtamp bench: all {len(trials)} trials are in {out}", file=sys.stderr)
+        return 0
     print(f"rhtamp bench: {command}", file=sys.stderr, flush=True)
     t0 = time.monotonic()
-    code = 0
     try:
         # `kill` stops the bench as Ctrl-C does: the deployment is shut down, not orphaned.
-        with stop_on_signals(), StackSubmitter(layout, log_dir=args.log_dir) as submitter:
+        with stop_on_signals(), StackSubmitter(layout, log_dir=log_dir) as submitter:
             print(
                 f"rhtamp bench: deployment up in {time.monotonic() - t0:.1f} s "
                 f"(replicas {submitter.stack.replicas}; logs in {submitter.stack.log_dir})",
@@ -179,11 +192,7 @@ def _run(argv: list[str]) -> int:
                 flush=True,
             )
             summary = run_trials(
-                trials,
-                args.out,
-                submitter.submit,
-                workers=layout.workers,
-                retry_failed=args.retry_failed,
+                trials, out, submitter.submit, workers=layout.workers, retry_failed=retry_failed
             )
         print(
             f"rhtamp bench: ran {summary.ran} trial(s) ({summary.succeeded} succeeded, "
@@ -193,18 +202,18 @@ def _run(argv: list[str]) -> int:
         )
     except BenchAborted as exc:
         print(f"rhtamp bench: stopped: {exc}", file=sys.stderr)
-        code = 3
+        return 3
     except KeyboardInterrupt as exc:
         print(
-            f"rhtamp bench: interrupted; finished trials are in {args.out} "
+            f"rhtamp bench: interrupted; finished trials are in {out} "
             "(the same command resumes)",
             file=sys.stderr,
         )
-        code = exc.exit_code if isinstance(exc, Interrupted) else 130  # 143 for SIGTERM
+        return exc.exit_code if isinstance(exc, Interrupted) else 130  # 143 for SIGTERM
     except (TimeoutError, RuntimeError) as exc:
         print(f"rhtamp bench: deployment failed: {exc}", file=sys.stderr)
         return 3
-    return _final_report(args, code)
+    return 0
 
 
 def _final_report(args: argparse.Namespace, code: int) -> int:
@@ -218,4 +227,8 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else list(argv)
     if args[:1] == ["report"]:
         return _report(args[1:])
+    if args[:1] == ["plan"]:
+        from clients.bench.plan import main as plan_main
+
+        return plan_main(args[1:])
     return _run(args)

@@ -236,7 +236,7 @@ def tables_for(benchmark: str, metric: Metric | None = None) -> list[PaperTable]
 
 def row_label(family: str, size: int) -> str:
     """The paper's row label for a scene family and its number of objects."""
-    if family == "clutter_table":
+    if family in ("clutter_table", "validation"):
         return f"Clutter {size}"
     if family == "non_monotonic":
         return "Non-Monotonic"

@@ -31,6 +31,7 @@ FAMILY = {
     "clutter_table": "Clutter Table",
     "non_monotonic": "Non-Monotonic",
     "sort_clutter": "Sort Clutter",
+    "validation": "Clutter Table validation set (generated, never tuned on)",
 }
 
 

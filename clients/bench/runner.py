@@ -137,19 +137,28 @@ def record_for(
     )
 
 
+# What decides a trial: a commit that changes none of these (docs, results, tests)
+# runs the same code, so its trials belong to the same set.
+CODE_PATHS = ("proto", "services", "clients", "scenarios", "pyproject.toml")
+
+
 def code_version(where: Path | None = None) -> str:
-    """The git commit of the code the bench runs (`<sha>-dirty` with uncommitted
-    changes to tracked files), so each results line says what produced it; "" outside
-    a git checkout."""
+    """The commit the code the bench runs last changed in (`<sha>-dirty` with
+    uncommitted changes to it), so each results line says what produced it and a set
+    run across docs-only commits still names one commit; "" outside a git checkout."""
     where = where or Path(__file__).resolve().parent
     try:
-        sha = subprocess.run(
-            ["git", "rev-parse", "--short=12", "HEAD"],
+        top = subprocess.run(
+            ["git", "rev-parse", "--show-toplevel"],
             cwd=where, capture_output=True, text=True, timeout=10, check=True,
         ).stdout.strip()
+        sha = subprocess.run(
+            ["git", "log", "-1", "--format=%H", "--", *CODE_PATHS],
+            cwd=top, capture_output=True, text=True, timeout=10, check=True,
+        ).stdout.strip()[:12]
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
-            cwd=where, capture_output=True, text=True, timeout=10, check=True,
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", *CODE_PATHS],
+            cwd=top, capture_output=True, text=True, timeout=10, check=True,
         ).stdout.strip()
     except (OSError, subprocess.SubprocessError):
         return ""

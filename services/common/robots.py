@@ -152,8 +152,7 @@ UR5 = RobotFacts(
     # its x along +x and the fingers closing along y: the tool frame 0.28 m up at
     # (0.49, 0.11) (the UR's shoulder and wrist offsets put the arm's plane at y 0.11).
     # Of the wrist_3 angles tried (0, +-pi/2) this one gives IK from home the most
-    # side grasps on Clutter Table (45 of 75 picks feasible on 15/problem_0..4, 36
-    # for the others).
+    # side grasps (docs/decisions/0008-robots-and-tool-frames.md).
     home=(0.0, -1.570796, 1.570796, -1.570796, -1.570796, -1.570796),
     finger_open=0.03,
     finger_closed=0.0,

@@ -63,10 +63,9 @@ class Execution(Recovery):
         for p in reply.perturbations:
             self.perturbations += 1
             self.emit("perturbation", p)
-        # The binding is spent. Kept under its action's name, it would be the hint of
-        # the next pick or place of the same object: measured on
-        # clutter_table/35/problem_0 (Panda, h=4), 9 of 40 set-downs put an object
-        # moved out of the way back on the spot where it had been in the way.
+        # The binding is spent: kept, it would be the hint of the next move of the same
+        # object and put it back where it stood in the way
+        # (docs/decisions/0005-key-space-and-stateless-workers.md).
         self.cache.pop(str(g.action), None)
         self.kb.executed(g.action)
         return self._observe(), g
@@ -107,12 +106,9 @@ class Execution(Recovery):
                 assert m2.approach
                 return g2, m2, m2.approach, reply.duration_s
             if drift > self.settings.release_drift_limit:
-                # Set down that tilted, it falls: measured on non_monotonic/8_cylinders
-                # (Panda), cylinders that turned 7.3 and 9.3 degrees on the way to a
-                # slot 0.93 m out, where the arm could not tilt the hand to right them,
-                # fell, one off the table. Kept in the hand, the object is planned for
-                # again from here (the mismatch re-plans), e.g. set down elsewhere and
-                # picked again with a fresh grasp.
+                # Set down that tilted, it falls; kept in the hand, it is planned for
+                # again from here (the mismatch re-plans)
+                # (docs/decisions/0015-look-before-letting-go.md).
                 self.emit(
                     "replan",
                     f"{g.object_id} is not let go of: it would stand "
@@ -137,10 +133,8 @@ class Execution(Recovery):
             checked = self.w.check(req)
         ok = checked.failure is None and bool(checked.geometry)
         # The hand is above the spot already: a binding whose arm posture is far from
-        # where the arm is means a last leg that swings the arm right round with the
-        # object in the hand (measured on non_monotonic/8_cylinders, Panda: up to 1 m
-        # high and round the base, the cylinder turning from 6.5 to 21 degrees, set
-        # down so and fallen off the table). Such a binding is not taken.
+        # where the arm is swings the arm round with the object in the hand, so it is
+        # not taken (docs/decisions/0015-look-before-letting-go.md).
         near = ok and float(
             max(abs(a - b) for a, b in zip(checked.geometry[0].pre_q, seen.q, strict=True))
         ) <= self.settings.rebind_max_joint_move

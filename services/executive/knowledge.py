@@ -39,15 +39,10 @@ class Knowledge:
         state the task is re-planned from (by default `world`). An obstructor that the
         window's earlier actions move onto a slot (it is in the hand now, or stands
         elsewhere) and that blocks an object there gets leaveClear alone: that says all
-        of it, and obstructs(o, target) would be false of where o is now; with o in the
-        hand it had the planner set o down and pick it up again only to be rid of the
-        fact (traced on non_monotonic/8_cylinders, Panda, h=8, seed 4: stack(object_5,
-        surface_13) straight after unstack(object_5, surface_13)). Where nothing else
-        would say it (a set-down it blocks, or o on a table spot, whose binding the
-        loop draws again), obstructs(o, target) is learned as before: measured, leaving
-        it out there too let the planner set the same object down on the same slot
-        again and again, and runs ended at dead ends (non_monotonic/6_cylinders, Panda,
-        seed 2, 4 of 6 cells; `changing_nm8_panda_rerun11`, 6 of 30)."""
+        of it, and obstructs(o, target) would be false of where o is now. Where nothing
+        else would say it (a set-down it blocks, or o on a table spot, whose binding the
+        loop draws again), obstructs(o, target) is learned as before
+        (docs/decisions/0021-where-the-window-puts-it.md)."""
         now = now or world
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}

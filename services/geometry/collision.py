@@ -20,49 +20,13 @@ import pinocchio as pin
 from proto.messages import HeldObject, WorldState
 from proto.scene import Box, Cylinder, MovableObject, Pose
 from services.geometry.robot import FloatArray, RobotModel
+from services.geometry.shapes import HandPart, bounding_sphere, exact_shape, holding_width, inflated
 from services.geometry.transforms import pose_to_se3
 
 SAFETY_MARGIN = 0.005
 # Penetration (m) `CollisionWorld.tool_collisions` overlooks; well inside the margin.
 HAND_CHECK_SLACK = 0.002
 SELF = "self"
-
-
-def inflated(shape: Box | Cylinder, margin: float) -> coal.CollisionGeometry:
-    """The coal shape of `shape` grown by `margin` on every side."""
-    if isinstance(shape, Cylinder):
-        return coal.Cylinder(shape.radius + margin, shape.height + 2.0 * margin)
-    return coal.Box(*(s + 2.0 * margin for s in shape.size))
-
-
-def _exact(shape: Box | Cylinder) -> coal.CollisionGeometry:
-    if isinstance(shape, Cylinder):
-        return coal.Cylinder(shape.radius, shape.height)
-    return coal.Box(*shape.size)
-
-
-def holding_width(shape: Box | Cylinder, grasp: pin.SE3) -> float:
-    """Half the held object's extent along the tool's y axis (the fingers' travel).
-
-    That is the finger joint value of fingers closed on the object.
-    """
-    r = grasp.rotation  # object axes in the tool frame; row 1 = components along tool y
-    if isinstance(shape, Cylinder):
-        axis_y = abs(float(r[1, 2]))
-        radial = float(np.sqrt(max(0.0, 1.0 - axis_y * axis_y)))
-        return shape.radius * radial + 0.5 * shape.height * axis_y
-    return float(np.sum(np.abs(r[1, :]) * np.asarray(shape.size)) / 2.0)
-
-
-# A shape of the hand, its placement in the tool frame, and a bounding sphere (centre
-# in the shape's frame, radius).
-HandPart = tuple[coal.CollisionGeometry, pin.SE3, FloatArray, float]
-
-
-def _sphere(geometry: coal.CollisionGeometry) -> tuple[FloatArray, float]:
-    """A sphere (centre in the shape's frame, radius) that holds all of the shape."""
-    geometry.computeLocalAABB()
-    return np.array(geometry.aabb_center, dtype=np.float64), float(geometry.aabb_radius)
 
 
 def _frozen(ids: Collection[str]) -> frozenset[str]:
@@ -244,7 +208,7 @@ class CollisionWorld:
             rel = tool_inv * self._data.oMi[int(go.parentJoint)] * go.placement
             if gid == self._held_geom:
                 self._hand_held_part = len(parts)
-            parts.append((go.geometry, rel, *_sphere(go.geometry)))
+            parts.append((go.geometry, rel, *bounding_sphere(go.geometry)))
         self._hand, self._hand_key = parts, key
         return parts
 
@@ -337,7 +301,7 @@ class CollisionWorld:
                     int(tool.parentJoint),
                     robot.tool_frame_id,
                     self._tool_mount * pose_to_se3(held.grasp),
-                    _exact(shape),
+                    exact_shape(shape),
                 )
             )
             # The hand and fingers touch what they hold by design; the rest of the arm
@@ -395,7 +359,7 @@ class CollisionWorld:
         self._obstacle_centres = np.array(
             [gm.geometryObjects[g].placement.translation for g in self._obstacle_gids]
         ).reshape(-1, 3)
-        spheres = [_sphere(gm.geometryObjects[g].geometry) for g in self._obstacle_gids]
+        spheres = [bounding_sphere(gm.geometryObjects[g].geometry) for g in self._obstacle_gids]
         self._obstacle_radii = np.array([float(np.linalg.norm(c)) + r for c, r in spheres])
         self._hand_key = None  # the hand's shapes are made again for this model
         self._pair_label: list[str] = labels

@@ -21,14 +21,13 @@ APPROACH_STANDOFF = 0.08  # m back along the approach for pick pre_q and place p
 LIFT_HEIGHT = 0.05  # m straight up for pick post_q and place pre_q
 GRASP_HEIGHT_FRACTION = 0.5  # where along the cylinder's height the tool frame sits
 # Where no side grasp at mid-height has any IK solution (an object at the edge of the
-# arm's reach: the Panda's ends ~0.915 m out at mid-height of these cylinders, and
-# non_monotonic/8_cylinders has slots 0.934 m out), grasps higher up are tried, in
-# this order: the shoulder is above the table, so a higher tool reaches farther.
+# arm's reach), grasps higher up are tried, in this order: the shoulder is above the
+# table, so a higher tool reaches farther
+# (docs/decisions/0016-grasp-set-reach-and-grasps-from-above.md).
 FALLBACK_HEIGHT_FRACTIONS = (0.7, 0.9)
-# Tool x points down the cylinder's axis: measured from the home seed, this posture
-# solves about twice as many table-height side grasps on the first IK attempt as the
-# flipped one (x up) on the Panda; on the UR5 it makes 45 of the 75 picks of Clutter
-# Table 15/problem_0..4 feasible, against 33 with x up.
+# Tool x points down the cylinder's axis: from the home seed this posture solves more
+# table-height side grasps on the first IK attempt than the flipped one (x up), on both
+# arms (docs/decisions/0008-robots-and-tool-frames.md).
 TOOL_X_ALONG_AXIS = -1.0
 # A cylinder whose axis is this far (rad) from vertical lies on its side (one knocked
 # over). Its side grasps around the axis include the ones from above; with the tool on

@@ -7,19 +7,15 @@ seed (usually the current configuration) turned about the first joint to face th
 target; the seed as it is; the home configuration turned to face the target; then
 `attempts - 1` random configurations.
 
-Why the turned seed: a random restart lands on any branch of the arm. Measured on
-clutter_table/30/problem_5 (Panda), a place bound that way asked the carry to swing the
-first joint by 3 rad and the fifth by 5.2 rad with the cylinder kept upright. It comes
-in addition to the random restarts: in place of one, a UR5 (whose branches are
-discrete) found no collision-free grasp of a lying cylinder that it found before.
+Why the turned seed: a random restart lands on any branch of the arm, and a carry
+between branches swings the held object round. It comes in addition to the random
+restarts (in place of one, the UR5, whose branches are discrete, lost grasps).
 
 Why it comes first, and home after the seed: from the seed as it is, a target a
-quarter turn around the base (non_monotonic/8_cylinders carries one from (0.9, -0.25)
-to (-0.25, 0.9)) pulls the descent through the arm's other branches; and when the seed
-has its wrist at a joint limit, both it and its turned copy get stuck there, and the
-next random restart found the Panda reaching over its own shoulder (the carry then
-took 4 s and swung the cylinder 16 degrees in the hand; set down so, it fell off the
-table). The home posture, turned, is the branch the arm works in.
+quarter turn around the base pulls the descent through the arm's other branches; and
+when the seed has its wrist at a joint limit, both it and its turned copy get stuck
+there. The home posture, turned, is the branch the arm works in
+(docs/decisions/0013-ik-branches-and-reach-check.md).
 """
 
 from __future__ import annotations
@@ -170,11 +166,9 @@ class IkSolver:
 
     def _wrist_reaches(self, target: pin.SE3, options: IkOptions) -> bool:
         """False when the last arm joint, which the tool frame's pose places, would be
-        beyond its reach (RobotModel.wrist_radius). Measured on
-        non_monotonic/8_cylinders (Panda, h=inf, seed 4): side grasps at a slot 0.93 m
-        out, whose yaws mostly have no solution, took 9.5 of the run's 13.6 s of
-        reasoning, each failed yaw costing every restart's descent; the yaws that put
-        the wrist beyond the base are turned away here for the price of one product."""
+        beyond its reach (RobotModel.wrist_radius): a yaw that puts it there is turned
+        away for the price of one product instead of every restart's descent
+        (docs/decisions/0013-ik-branches-and-reach-check.md)."""
         robot = self._robot
         if robot.wrist_in_tool is None:
             return True

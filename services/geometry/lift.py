@@ -2,10 +2,9 @@
 object, and the configurations that take it there.
 
 The cylinders stand 0.2 m tall, and a pick lifts its object only 5 cm, so a carry
-starts with the held cylinder still 15 cm deep among its neighbours. Measured on
-clutter_table/30/problem_5 (Panda, h=4): a pick bound with the wrist at its limit could
-not be lifted further, and RRT-Connect then found no carry out of the clutter 17 times
-in a row (3 x 10 s each) until the run hit its 600 s bound.
+starts with the held cylinder still 15 cm deep among its neighbours, where RRT-Connect
+rarely finds the way up with the object kept upright
+(docs/decisions/0009-action-geometry-and-overhead-moves.md).
 """
 
 from __future__ import annotations

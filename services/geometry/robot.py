@@ -163,12 +163,9 @@ def load_robot(name: str = "panda") -> RobotModel:
 def _as_physics_collides(geometry: coal.CollisionGeometry) -> coal.CollisionGeometry:
     """A link's mesh as its convex hull, which is how PyBullet collides a moving link.
 
-    The planned robot must be the simulated one. On its mesh, coal had the UR5's upper
-    arm 1.9 cm clear of a cylinder that PyBullet's arm knocked over
-    (clutter_table/35/problem_3, h=2): the hull of a tube between two wider joint
-    housings spans the waist, by up to 3.7 cm on the upper arm and 3.4 cm on the
-    forearm (sampled on the hull's surface). The Panda's collision meshes are convex
-    already. A real arm lies inside its hull, so the check only gets more cautious.
+    The planned robot must be the simulated one: the hull of a tube between two wider
+    joint housings spans the waist by centimetres. A real arm lies inside its hull, so
+    the check only gets more cautious (docs/decisions/0007-one-robot-model.md).
     """
     if not isinstance(geometry, coal.BVHModelBase):
         return geometry

@@ -29,12 +29,10 @@ class ReasonerOptions:
     # Beyond the paper: when every level side grasp of an upright cylinder is blocked,
     # grasps from above, (pitch rad, height fraction) each with the same yaws: the
     # approach tilted steeply down onto the cylinder's upper end, so the hand stays
-    # above the neighbours' tops and only the fingers go down beside it. Measured on
-    # clutter_table/35/problem_0 (UR5), whose level grasps block each other in a ring
-    # (object_14 needs object_24 moved and object_24 needs object_14 moved, in all 5
-    # horizons the run ended with no plan): at (1.2, 0.9) the goal's object_0 and
-    # three of the four neighbours tried have a free grasp; at (0.5, 0.5) none of
-    # the five, at (1.0, 0.85) one. Used when the request asks (CheckRequest.grasps_from_above).
+    # above the neighbours' tops and only the fingers go down beside it; it breaks rings
+    # of level grasps that block each other. Used when the request asks
+    # (CheckRequest.grasps_from_above).
+    # docs/decisions/0016-grasp-set-reach-and-grasps-from-above.md
     grasps_from_above: tuple[tuple[float, float], ...] = ((1.2, 0.9),)  # if asked for
     # Placement spots: candidates drawn per place, and how many are tried with IK.
     placement_samples: int = 400
@@ -70,11 +68,8 @@ class ReasonerOptions:
     # to this many times before the failure is reported.
     placement_retries: int = 5
     # ...and all of them together, in one check, this many times: each redraw binds
-    # every action after it again. Measured on clutter_table/40/problem_6 (Panda, h=inf,
-    # a whole plan of 41-47 actions among 40 cylinders): up to 22 redraws and 5800 IK
-    # calls in one check, and 92 checks in the 600 s without a feasible plan; with 6,
-    # 1116-3871 IK calls for the two costliest of those checks, and the run succeeded
-    # with 296 s of planning.
+    # every action after it again, and unbounded redraws of a long window cost more
+    # than the check saves (docs/decisions/0018-failure-causes-and-placements.md).
     redraws_per_check: int = 6
     # A redrawn placement keeps this far (m) from the spots that blocked before.
     avoid_radius: float = 0.10
@@ -84,10 +79,7 @@ class ReasonerOptions:
     # A spot in such a strip to an object this check picks later (BindContext.
     # later_picks) is weighed down by this much (0: not looked at). Less than the goal's
     # strip and than a far spot (1.0 each): weighed as those, far spots whose yaws mostly
-    # have no IK came first. Traced on clutter_table/40/problem_12 (Panda, h=inf): 6 of
-    # 14 failed whole-plan checks had spent their redraws on placements that blocked a
-    # pick later in the plan; on a recorded check of problem_6, with the redraws
-    # unbounded, 1393 IK calls instead of 4898 (tests/unit/test_reasoner.py).
+    # have no IK came first (docs/decisions/0018-failure-causes-and-placements.md).
     later_pick_weight: float = 0.5
     # Per object whose picking a spot would obstruct (the spot within `fan_radius` of
     # it, on its side towards the robot), in metres of open space.
@@ -103,15 +95,10 @@ class ReasonerOptions:
     # yaw, found or cached, that the arm needs longer than this to reach (s, a
     # straight rest-to-rest move at the rated limits from where it is) is weighed
     # against up to `move_alternatives` more yaws, solved locally from there, the hand
-    # turning least first; the quickest is taken. The first valid one in sampling
-    # order, or one cached from where the arm was predicted to be, often sat on
-    # another branch of the arm: traced on non_monotonic/8_cylinders (Panda, h=8,
-    # seed 0), approaches turned the fifth joint 4.7 rad or the first 4.1 rad,
-    # 2.2-2.3 s each. Just above what a first move out from home costs (1.0-1.2 s on
-    # clutter_table/15/problem_0 and non_monotonic/8_cylinders). Later actions keep
-    # the first valid one: their start is a prediction, and weighing theirs too (with
-    # full IK) cost more planning than it saved robot time (README, "The quickest
-    # grasp").
+    # turning least first; the quickest is taken. The first valid one often sits on
+    # another branch of the arm; the bound is just above what a first move out from
+    # home costs. Later actions keep the first valid one: their start is a prediction
+    # (docs/decisions/0020-quickest-grasp.md).
     quick_move_s: float = 1.25
     move_alternatives: int = 6
 

@@ -237,11 +237,10 @@ def bind_pick(
             yield candidate
         yield from above
         if solved == 0 and upright:
-            # At the edge of the reach (non_monotonic/8_cylinders' slots are 0.93 m out)
-            # only a few degrees of yaw have an IK solution, and then only high up:
-            # for the Panda, 142-148 and 180 degrees of 180 yaws tried there at 0.9 of
-            # the height. The 40 samples can miss them all; when they did, the yaws
-            # between them are tried at the highest grasp (`yaws_between`).
+            # At the edge of the reach only a few degrees of yaw have an IK solution, and
+            # then only high up; the 40 samples can miss them all, and then the yaws
+            # between them are tried at the highest grasp
+            # (docs/decisions/0016-grasp-set-reach-and-grasps-from-above.md).
             for yaw in grasps.yaws_between(yaws, opts.yaws_between):
                 yield (max(heights), 0.0, 0.0, float(yaw))
 

@@ -184,9 +184,8 @@ def bind_place(
     skipped: list[tuple[Pose, pin.SE3, int]] = []
     # On an open surface they are named by what their hand touches instead, without IK:
     # the executive learns nothing from what blocks a place on one (Knowledge.learn), and
-    # within the check the names only say which placement to redraw. Traced on
-    # clutter_table/40/problem_12 (Panda, h=inf): a place on the crowded table that found
-    # no spot had cost 4300-9300 IK calls (16-33 s), most of them for those names.
+    # within the check the names only say which placement to redraw
+    # (docs/decisions/0018-failure-causes-and-placements.md).
     hand_named: Blockage | None = None
     base = np.asarray(ctx.base_xy)
     reach_limit = math.inf  # spots this far out or farther wait (see below)
@@ -204,12 +203,10 @@ def bind_place(
             yaws.insert(0, kept[1])
         first = len(yaws)
         if support.slot_pose is not None and ctx.grasp_final:
-            # At the edge of the reach (non_monotonic/8_cylinders' outer slots, 0.93 m
-            # out) a grasp has an IK solution over a few degrees of heading only, and
-            # the 40 samples can miss them all: measured on its surface_8 (Panda, h=6,
-            # seed 4: a run that failed after 5 resets, each relearning cannotStack of
-            # the goal slot), none of 40 yaws had one, and one between them did
-            # (`yaws_between`). When none of the first had any, those are tried.
+            # At the edge of the reach a grasp has an IK solution over a few degrees of
+            # heading only, and the 40 samples can miss them all; when none of them had
+            # any, the yaws between are tried
+            # (docs/decisions/0018-failure-causes-and-placements.md).
             yaws = [*yaws, *between]
         for n_tried, yaw in enumerate(yaws):
             if n_tried == first and reached:
@@ -251,11 +248,9 @@ def bind_place(
         if failures and not reached and support.slot_pose is None and opts.reach_deferral:
             # No yaw of this spot had an IK solution: the arm does not reach this far
             # out with this grasp, over the headings it tried. Spots as far out wait
-            # until the nearer ones are tried. Ranked by open space, a crowded table's
-            # best spots are mostly behind the clutter, near the edge of the reach:
-            # traced on clutter_table/40/problem_12 (Panda, h=inf), set-downs took the
-            # 11th to 46th of 50 spots, all 0.7-0.8 m out, each failed one costing up
-            # to `spot_ik_failures` IK searches.
+            # until the nearer ones are tried: ranked by open space, a crowded table's
+            # best spots are mostly behind the clutter, near the edge of the reach
+            # (docs/decisions/0018-failure-causes-and-placements.md).
             reach_limit = min(reach_limit, out - opts.reach_deferral)
     if hand_named is not None and better(hand_named, best):
         best = hand_named

@@ -219,9 +219,8 @@ class Gripper:
         without them, the object standing on its support).
 
         Turning the friction anchors off leaves the contact points already made
-        anchored: measured on non_monotonic/8_cylinders (Panda, baseline, seeds 3 and
-        4), a cylinder set down at surface_8 or surface_9 followed the opening left pad
-        1.5 cm, stayed leaning on it, and the retreat dragged it 8 cm off its slot."""
+        anchored, and a released cylinder followed the opening pad
+        (docs/decisions/0011-grip-physics.md)."""
         body = self._body(released)
         pads = self._pads_on(body)
         self._collide_pads(body, pads, False)
@@ -242,10 +241,8 @@ class Gripper:
     def unlock(self, released: str, target: float) -> int:
         """Steps spent freeing fingers that stayed shut on the object just released.
 
-        Now and then the rigid pads' contacts with a cylinder lock up in the solver:
-        measured on clutter_table/30/problem_1 (Panda, h=4), after a place both pads
-        stayed on the cylinder at 10 N while their motors pushed outwards, still at
-        70 N, and the retreat dragged it 8 cm and toppled four neighbours. A real hand
+        Now and then the rigid pads' contacts with a cylinder lock up in the solver,
+        and the retreat drags it (docs/decisions/0011-grip-physics.md). A real hand
         opens; so here the locked pads stop colliding with that object until they are
         open, and then collide again. Only with that object: a finger held back by
         a neighbour is a real contact."""

@@ -24,17 +24,9 @@ class PhysicsParams:
     dt: float = 1.0 / 240.0
     gravity: float = 9.81
     solver_iterations: int = 50
-    # Once the hand has closed, the solver gets more iterations: at 50, a cylinder
-    # held at 0.9 of its height crept round the closing axis in the grip on every
-    # carry at the rated limits, with nothing touching it (measured on a carry from
-    # non_monotonic/8_cylinders' surface_4, four legs: 6.5, 12, 14 and 34 degrees;
-    # 150 iterations: 1.7-8.4; 300, 400 or 600: under 1.1), the slips that toppled
-    # cylinders set down at the reach's edge. The loads are a few hundredths of a
-    # N m, far inside what two rubber pads at 10 N hold, so the creep is the solver's,
-    # not the grip's. Resting objects converge in few iterations: the step cost rises
-    # only in the carrying island (~3x for a carry alone). The closing itself stays at
-    # 50: closed at 400, the same four legs turned it 0.6-7.5 degrees (the pads seat
-    # differently).
+    # Once the hand has closed, the solver gets more iterations: at 50 a cylinder held
+    # high crept round the closing axis with nothing touching it, the solver's creep,
+    # not the grip's; the closing itself stays at 50 (docs/decisions/0011-grip-physics.md).
     holding_solver_iterations: int = 400
 
     # Plastic cylinders on a wooden table: combined mu 0.8 * 0.8 = 0.64, so a resting
@@ -50,12 +42,8 @@ class PhysicsParams:
     # resist the object pivoting about the closing axis only through their spinning
     # (torsional) friction, which stands in for the contact patch of a soft pad that a
     # rigid box pad lacks; and these cylinders (0.03 m wide, 0.2 m tall) tip over past
-    # 0.15 rad. Measured: at 0.01 a cylinder carried for 3.6 s at the rated limits tilted
-    # 0.23 rad in the hand and toppled when set down (clutter_table/15/problem_0);
-    # at 0.2 it stood, but one set down at the far edge of the Panda's reach
-    # (non_monotonic/6_cylinders, stack(object_0, surface_6)) still tilted past the
-    # tipping angle; at 0.5 too; at 1.0 every set-down of that problem stood upright.
-    # The anchor keeps sticking contacts from creeping (~7 mm of slip without it).
+    # 0.15 rad; 1.0 is the least of those tried at which every set-down stood upright.
+    # The anchor keeps sticking contacts from creeping (docs/decisions/0011-grip-physics.md).
     finger: Contact = Contact(lateral=1.2, spinning=1.0, rolling=0.001, anchor=True)
     # A cylinder lying on its side rolls on a line contact, and a real one soon stops
     # (rolling resistance); with none, one knocked over rolled 4 m, off the table. So

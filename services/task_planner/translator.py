@@ -2,9 +2,8 @@
 
 Why: a call of the Fast Downward driver starts three processes, two of them Python
 (the driver, then the translator), and the translator's interpreter start and imports
-cost more than its work. Measured on non_monotonic/8_cylinders (Panda, h=inf, seed 4):
-0.31 s a call, of which the translation itself is 0.10 s and the search 0.02 s, over
-11 calls a run. The server (translator_server.py) has imported the translator once and
+cost more than its work (docs/decisions/0006-fast-downward-without-driver.md). The
+server (translator_server.py) has imported the translator once and
 forks a child per task, so each translation still runs in a process of its own, from
 the state the imports left, with the fixed hash seed that keeps its output the same.
 """
