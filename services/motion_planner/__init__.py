@@ -7,9 +7,11 @@ from services.geometry.timing import (
     time_parameterize,
 )
 from services.motion_planner.core import MotionStats, plan_motion, plan_motion_with_stats
+from services.motion_planner.options import MotionPlannerOptions
 from services.motion_planner.rrt import PlanOutcome, plan_path, solve
 
 __all__ = [
+    "MotionPlannerOptions",
     "MotionStats",
     "blended_parameterize",
     "PlanOutcome",

@@ -2,16 +2,12 @@
 and lowered into.
 
 A grip by two pads is a pivot: while the arm swings, the carried cylinder turns about
-the line between the pads, and its far end moves most. Measured in the simulator on
-non_monotonic/8_cylinders (Panda, h=4, seed 4): a cylinder held at 0.9 of its height
-and carried 1.15 m along the reach's edge turned 4.5-5.7 degrees in the hand, its
-bottom 0.18 m below the pads swung ~1.8 cm, and it tipped two goal cylinders the path
-had passed at 1.6 cm (the obstacles' 5 mm margin included); lying at 0.88 m from the
-base, no grasp of theirs was left. So a carry's search first asks for
-`CARRY_CLEARANCE` more room around the carried object, against the other objects,
-everywhere except straight above the spots where the carry starts and ends (there
-the neighbours of a cluttered spot stand closer than that, and the hand moves up and
-down, which does not swing it).
+the line between the pads, and its far end swings into neighbours the path passes
+close by. So a carry's search first asks for `MotionPlannerOptions.carry_clearance`
+more room around the carried object, against the other objects, everywhere except
+straight above the spots where the carry starts and ends (there the neighbours of a
+cluttered spot stand closer than that, and the hand moves up and down, which does not
+swing it). The measurements: docs/decisions/0012-carry-clearance.md.
 """
 
 from __future__ import annotations
@@ -24,14 +20,11 @@ import pinocchio as pin
 
 from proto.messages import HeldObject
 from proto.scene import Cylinder, MovableObject
-from services.geometry.collision import CollisionWorld, inflated
+from services.geometry.collision import CollisionWorld
+from services.geometry.shapes import inflated
 from services.geometry.transforms import pose_to_se3
+from services.motion_planner.options import DEFAULT_OPTIONS
 from services.motion_planner.smoothing import Vector
-
-CARRY_CLEARANCE = 0.015  # m, beyond the obstacles' safety margin
-# Straight above a carry's ends means the carried object's centre within this (m,
-# horizontally) of where it is at the start or at the goal.
-COLUMN_RADIUS = 0.015
 
 
 def _coal_transform(frame: pin.SE3) -> coal.Transform3s:
@@ -46,9 +39,9 @@ def _bounding_radius(obj: MovableObject) -> float:
 
 
 class CarryClearance:
-    """Whether the carried object, grown by `clearance`, is clear of every other object
-    at a configuration, or is within `column_radius` (horizontally) of where it is at
-    one of `ends`. Not thread-safe (it asks `world` for tool poses)."""
+    """Whether the carried object, grown by `clearance` (m), is clear of every other
+    object at a configuration, or is within `column_radius` (m, horizontally) of where
+    it is at one of `ends`. Not thread-safe (it asks `world` for tool poses)."""
 
     def __init__(
         self,
@@ -56,8 +49,8 @@ class CarryClearance:
         objects: Sequence[MovableObject],
         held: HeldObject,
         ends: Sequence[Vector],
-        clearance: float = CARRY_CLEARANCE,
-        column_radius: float = COLUMN_RADIUS,
+        clearance: float = DEFAULT_OPTIONS.carry_clearance,
+        column_radius: float = DEFAULT_OPTIONS.column_radius,
     ) -> None:
         if clearance <= 0:
             raise ValueError(f"clearance: must be > 0, got {clearance}")

@@ -8,12 +8,13 @@ retreat   q -> post_q        straight in joint space; pick: the object is attach
                              touch the surface it is lifted from; place: the object is
                              released at its placement and ignored
 
-Every segment is checked at `CHECK_STEP` per joint; the cheap straight segments first, so
-an action that cannot be engaged fails without a search.
+Every segment is checked at `MotionPlannerOptions.check_step` per joint; the cheap
+straight segments first, so an action that cannot be engaged fails without a search.
 
 The parts: the request and its segments (segments.py), the tool's straight line
 (tool_line.py), the approach and carry search (search.py) and the failure diagnosis
-(diagnosis.py); this module is the entry point, `plan_motion`.
+(diagnosis.py); this module is the entry point, `plan_motion`. Every tuned number is a
+field of the one `MotionPlannerOptions` (options.py) a call is given.
 """
 
 from __future__ import annotations
@@ -27,44 +28,13 @@ from proto.messages import MotionReply, MotionRequest, Trajectory
 from services.geometry.collision import SELF
 from services.geometry.timing import blended_parameterize, time_parameterize
 from services.motion_planner.diagnosis import Diagnosis
-from services.motion_planner.search import ROOMY_CARRY_CHECKS, Search
-from services.motion_planner.segments import (
-    CARRY_TILT_SLACK,
-    CHECK_STEP,
-    ESCAPE_RADIUS,
-    MAX_CARRY_TILT,
-    START_LIMIT_TOLERANCE,
-    SUPPORT_TOLERANCE,
-    Segment,
-)
+from services.motion_planner.options import DEFAULT_OPTIONS, MotionPlannerOptions
+from services.motion_planner.search import Search
+from services.motion_planner.segments import Segment
 from services.motion_planner.smoothing import Vector, first_invalid_on_segment, path_is_valid
-from services.motion_planner.tool_line import (
-    LINE_MAX_JUMP,
-    LINE_REFINEMENTS,
-    LINE_STEP,
-    LINE_TOLERANCE,
-    LINE_TURN_STEP,
-    ToolLine,
-)
+from services.motion_planner.tool_line import ToolLine
 
-# The constants moved with their code; named here too for those that read them here.
-__all__ = [
-    "CARRY_TILT_SLACK",
-    "CHECK_STEP",
-    "ESCAPE_RADIUS",
-    "LINE_MAX_JUMP",
-    "LINE_REFINEMENTS",
-    "LINE_STEP",
-    "LINE_TOLERANCE",
-    "LINE_TURN_STEP",
-    "MAX_CARRY_TILT",
-    "ROOMY_CARRY_CHECKS",
-    "START_LIMIT_TOLERANCE",
-    "SUPPORT_TOLERANCE",
-    "MotionStats",
-    "plan_motion",
-    "plan_motion_with_stats",
-]
+__all__ = ["MotionPlannerOptions", "MotionStats", "plan_motion", "plan_motion_with_stats"]
 
 
 @dataclass(frozen=True)
@@ -78,14 +48,18 @@ class MotionStats:
     planning_s: float
 
 
-def plan_motion(request: MotionRequest) -> MotionReply:
+def plan_motion(
+    request: MotionRequest, options: MotionPlannerOptions = DEFAULT_OPTIONS
+) -> MotionReply:
     """The three timed segments of `request.geometry`, or a failure saying what blocks."""
-    return plan_motion_with_stats(request)[0]
+    return plan_motion_with_stats(request, options)[0]
 
 
-def plan_motion_with_stats(request: MotionRequest) -> tuple[MotionReply, MotionStats]:
+def plan_motion_with_stats(
+    request: MotionRequest, options: MotionPlannerOptions = DEFAULT_OPTIONS
+) -> tuple[MotionReply, MotionStats]:
     t0 = time.perf_counter()
-    planner = _ActionPlanner(request)
+    planner = _ActionPlanner(request, options)
     reply, status = planner.run()
     reply.elapsed_s = time.perf_counter() - t0
     stats = MotionStats(
@@ -114,6 +88,7 @@ class _ActionPlanner(ToolLine, Search, Diagnosis):
             ), "not_held"
 
         approach, engage, retreat = self._segments()
+        step, tolerance = self.options.check_step, self.options.limit_tolerance
         target = g.object_id if self.kind == "pick" else self._destination()
 
         if not self._valid(approach, self.pre):
@@ -123,11 +98,12 @@ class _ActionPlanner(ToolLine, Search, Diagnosis):
             ("engage", engage, self.pre, self.q),
             ("retreat", retreat, self.q, self.post),
         ):
-            line = self._tool_line(a, b) if self._strays(a, b) > LINE_TOLERANCE else None
-            if line is not None and path_is_valid(self._counted(seg), line, CHECK_STEP):
+            strays = self._strays(a, b) > self.options.line_tolerance
+            line = self._tool_line(a, b) if strays else None
+            if line is not None and path_is_valid(self._counted(seg), line, step):
                 straight[name] = self._timed_line(seg, line)
                 continue
-            bad = first_invalid_on_segment(self._counted(seg), a, b, CHECK_STEP)
+            bad = first_invalid_on_segment(self._counted(seg), a, b, step)
             if bad is not None:
                 return self._blocked(seg, bad, target, f"the {name} segment"), name
             straight[name] = self._timed_line(seg, [a, b])
@@ -139,7 +115,7 @@ class _ActionPlanner(ToolLine, Search, Diagnosis):
                 touching
                 and not touching & surfaces
                 and SELF not in hits
-                and self.robot.within_limits(self.start, 1e-6)
+                and self.robot.within_limits(self.start, tolerance)
             ):
                 approach = replace(approach, escape_from=self.start, escape_ignore=touching)
         if not self._valid(approach, self.start):
@@ -173,22 +149,19 @@ class _ActionPlanner(ToolLine, Search, Diagnosis):
     def _timed_approach(self, seg: Segment, path: list[Vector]) -> Trajectory:
         """The approach, or the carry, with its corners blended when every sample of the
         blended motion (and every state between two) is valid, the carried object's
-        tilt included; else stopping at each waypoint, exactly on the checked path.
-
-        Carries were kept on the exact law once: blending one carry of
-        clutter_table/15/problem_5 pivoted the cylinder 7.7 degrees in the hand (2 with
-        stops). With the pads' torsional friction and anchored contacts
-        (`PhysicsParams.finger`) that is gone: measured on non_monotonic/8_cylinders
-        (Panda, h=8, seeds 0-4) and 8 Clutter instances, a cylinder stood within 1.9
-        degrees of upright when let go, blended or not, and blending took 2.2-4.2 s off
-        each non-monotonic run's robot time."""
-        scale = self.request.velocity_scale
+        tilt included, and it is quicker; else stopping at each waypoint, exactly on the
+        checked path. Carries are blended too: with the pads' torsional friction a
+        blended carry leaves the object as upright as one that stops, and saves robot
+        time (docs/decisions/0010-timing-blending-and-early-release.md)."""
+        opts, scale = self.options, self.request.velocity_scale
         vmax, amax = self.robot.max_velocity, self.robot.max_acceleration
-        exact = time_parameterize(path, vmax, amax, scale)
-        if len(path) < 3:
+        exact = time_parameterize(path, vmax, amax, scale, opts.sample_dt)
+        if len(path) < 3 or not opts.blend_corners:
             return exact
-        blended = blended_parameterize(path, vmax, amax, scale)
+        blended = blended_parameterize(path, vmax, amax, scale, opts.sample_dt)
         samples = [np.asarray(q, dtype=np.float64) for q in blended.q]
-        if blended.t[-1] < exact.t[-1] and path_is_valid(self._counted(seg), samples, CHECK_STEP):
+        if blended.t[-1] < exact.t[-1] and path_is_valid(
+            self._counted(seg), samples, opts.check_step
+        ):
             return blended
         return exact

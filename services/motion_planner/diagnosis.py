@@ -10,7 +10,7 @@ import numpy as np
 
 from proto.messages import Failure, MotionReply
 from services.geometry.collision import SELF
-from services.motion_planner.segments import CHECK_STEP, ActionSegments, Segment
+from services.motion_planner.segments import ActionSegments, Segment
 from services.motion_planner.smoothing import Vector
 
 
@@ -27,7 +27,7 @@ class Diagnosis(ActionSegments):
     ) -> MotionReply:
         self.checks += 1
         hits = seg.collisions(q)
-        if not self.robot.within_limits(q, 1e-6):
+        if not self.robot.within_limits(q, self.options.limit_tolerance):
             hits.add("joint limits")
         obstructors = self._movable(hits)
         what = ", ".join(sorted(hits)) or "nothing (numerical edge case)"
@@ -42,7 +42,7 @@ class Diagnosis(ActionSegments):
         reason no path was found (a search failure has no single blocking pose)."""
         hits: set[str] = set()
         span = float(np.max(np.abs(b - a)))
-        n = max(1, int(np.ceil(span / CHECK_STEP)))
+        n = max(1, int(np.ceil(span / self.options.check_step)))
         for k in range(n + 1):
             q = a + (b - a) * (k / n)
             self.checks += 1

@@ -1,7 +1,8 @@
 """A path over the clutter: straight up from the start until what the hand carries
-clears every object, across, and straight down to the goal (see geometry/lift.py for
-why). The objects are upright prisms on a table, so where the hand is free, the column
-above it is mostly free too; the legs are still checked state by state like any path.
+clears every object, across, and straight down to the goal (why: geometry/lift.py and
+docs/decisions/0009-action-geometry-and-overhead-moves.md). The objects are upright
+prisms on a table, so where the hand is free, the column above it is mostly free too;
+the legs are still checked state by state like any path.
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Collision-free joint paths with OMPL's RRT-Connect (ompl 2.0 nanobind bindings).
 
 OMPL searches with its discrete motion checker at `resolution` x the space's maximum
-extent; the path it returns is then simplified and re-checked here at a fixed per-joint
-step (`check_step`), and a path is returned only if every interpolated state passes.
+extent (OMPL's own convention); the path it returns is then simplified and re-checked
+here at a fixed per-joint step (`check_step`), and a path is returned only if every
+interpolated state passes. Why these values: MotionPlannerOptions.
 """
 
 from __future__ import annotations
@@ -19,8 +20,8 @@ import ompl.geometric as og
 import ompl.util as ou
 from numpy.typing import ArrayLike
 
+from services.motion_planner.options import DEFAULT_OPTIONS
 from services.motion_planner.smoothing import (
-    DEFAULT_CHECK_STEP,
     SegmentCost,
     Validity,
     Vector,
@@ -31,12 +32,8 @@ from services.motion_planner.smoothing import (
     shortcut,
 )
 
-# OMPL's state-validity checking resolution, as a fraction of the space's maximum extent
-# (OMPL's own convention). For the Panda (extent ~12.9 rad) 1 % is a ~0.13 rad step, which
-# keeps the search cheap; a path that slipped past a thin object at that step fails the
-# dense re-check at DEFAULT_CHECK_STEP. On Clutter Table queries 0.5 % cost ~7 % more
-# checks and changed no outcome.
-DEFAULT_RESOLUTION = 0.01
+# The defaults of `solve` and `plan_path` are the planner's (MotionPlannerOptions).
+_DEFAULTS = DEFAULT_OPTIONS
 
 PlanStatus = Literal[
     "direct", "solved", "overhead", "invalid_start", "invalid_goal", "timeout", "unverified"
@@ -71,8 +68,8 @@ def plan_path(
     goal: ArrayLike,
     timeout_s: float,
     seed: int,
-    resolution: float = DEFAULT_RESOLUTION,
-    check_step: float = DEFAULT_CHECK_STEP,
+    resolution: float = _DEFAULTS.resolution,
+    check_step: float = _DEFAULTS.check_step,
     segment_cost: SegmentCost = euclidean_cost,
 ) -> list[Vector] | None:
     """A path start -> goal valid at every `check_step`, or None."""
@@ -90,13 +87,15 @@ def solve(
     goal: ArrayLike,
     timeout_s: float,
     seed: int,
-    resolution: float = DEFAULT_RESOLUTION,
-    check_step: float = DEFAULT_CHECK_STEP,
-    shortcut_iterations: int = 60,
+    resolution: float = _DEFAULTS.resolution,
+    check_step: float = _DEFAULTS.check_step,
+    shortcut_iterations: int = _DEFAULTS.shortcut_iterations,
     segment_cost: SegmentCost = euclidean_cost,
     check_budget: int | None = None,
+    simplify_rounds: int = _DEFAULTS.simplify_rounds,
 ) -> PlanOutcome:
-    """Plan with RRT-Connect, simplify, verify densely; report how it went.
+    """Plan with RRT-Connect, simplify (`simplify_rounds` of OMPL's vertex reduction),
+    verify densely at `check_step`, shortcut; report how it went.
 
     The search ends at `timeout_s` of wall time, or once it has made `check_budget`
     validity checks. A bound in checks ends at the same sample however busy the
@@ -112,6 +111,8 @@ def solve(
         raise ValueError(f"resolution: must be in (0, 1], got {resolution}")
     if not check_step > 0:
         raise ValueError(f"check_step: must be > 0, got {check_step}")
+    if simplify_rounds < 0:
+        raise ValueError(f"simplify_rounds: must be >= 0, got {simplify_rounds}")
 
     t0 = time.perf_counter()
     counter = _CountingValidity(is_valid)
@@ -148,7 +149,7 @@ def solve(
             return outcome(None, "unverified", raw_count,
                            f"no path found passed the dense check at {check_step:g} rad")
         found = _rrt_connect(counter, lo, hi, q0, q1, spent,
-                             _ompl_seed(seed, rounds), resolution / 2**rounds)
+                             _ompl_seed(seed, rounds), resolution / 2**rounds, simplify_rounds)
         rounds += 1
         if found is None:
             if rounds > 1:
@@ -179,6 +180,7 @@ def _rrt_connect(
     spent: Callable[[], bool],
     ompl_seed: int,
     resolution: float,
+    simplify_rounds: int,
 ) -> tuple[list[Vector], list[Vector]] | None:
     """RRT-Connect's raw path and OMPL's vertex-reduced version of it, or None."""
     n = q0.size
@@ -231,7 +233,7 @@ def _rrt_connect(
             # Vertex reduction and collapsing only: OMPL's B-spline smoothing would add
             # many vertices, and the trajectory stops at every vertex.
             simplifier = og.PathSimplifier(si)
-            for _ in range(5):
+            for _ in range(simplify_rounds):
                 if not simplifier.reduceVertices(reduced):
                     break
             simplifier.collapseCloseVertices(reduced)

@@ -1,7 +1,9 @@
 """The approach and carry search: a carry first with room around what it carries
-(clearance.py) within a budget of checks, then as tightly as the obstacles' margin
-allows; each search tries over the top (overhead.py) where the straight move is
-blocked, else RRT-Connect attempts, each with its own seed."""
+(clearance.py) within a budget of checks (MotionPlannerOptions.roomy_carry_checks: a
+bound in checks, not seconds, so a seeded run takes the same carry on a busy machine as
+on a quiet one; docs/decisions/0012-carry-clearance.md), then as tightly as the
+obstacles' margin allows; each search tries over the top (overhead.py) where the
+straight move is blocked, else RRT-Connect attempts, each with its own seed."""
 
 from __future__ import annotations
 
@@ -19,18 +21,8 @@ from services.geometry.transforms import pose_to_se3
 from services.motion_planner import clearance as room
 from services.motion_planner import rrt
 from services.motion_planner.overhead import over_the_top
-from services.motion_planner.segments import CHECK_STEP, ActionSegments, Segment
+from services.motion_planner.segments import ActionSegments, Segment
 from services.motion_planner.smoothing import SegmentCost, Vector, segment_is_valid, shortcut
-
-# The search for a carry with room around the carried object (clearance.py) gets this
-# many validity checks (about 1 s of work on a quiet 2-core machine) before the carry
-# is searched for as tightly as the obstacles' margin allows: where such a path
-# exists, RRT-Connect finds one in a fraction of it. A bound in checks, not seconds:
-# bounded by 1 s of wall time, the search ended earlier on a busy machine and the
-# carry took the other path, so the same seeded run set an object down 1 mm away and
-# went on differently (clutter_table/35/problem_0, Panda, h=4, from the 21st set-down;
-# alone 33 picks, beside a bench run 74).
-ROOMY_CARRY_CHECKS = 12_000
 
 
 class Search(ActionSegments):
@@ -44,17 +36,22 @@ class Search(ActionSegments):
             max_velocity=self.robot.max_velocity,
             max_acceleration=self.robot.max_acceleration,
         )
-        held = self.request.state.held
+        held, opts = self.request.state.held, self.options
         if held is not None:
             roomy = replace(
                 seg,
                 clearance=room.CarryClearance(
                     seg.world, self.scene.objects, held, (self.start, self.pre),
-                    clearance=room.CARRY_CLEARANCE,  # read here: tests turn it up
+                    clearance=opts.carry_clearance,
+                    column_radius=opts.column_radius,
                 ),
             )
             found = self._search(
-                roomy, cost, 1, self.request.timeout_s, check_budget=ROOMY_CARRY_CHECKS
+                roomy,
+                cost,
+                opts.roomy_carry_attempts,
+                self.request.timeout_s,
+                check_budget=opts.roomy_carry_checks,
             )
             if found.path is not None:
                 return found, roomy
@@ -78,17 +75,9 @@ class Search(ActionSegments):
         outcome: rrt.PlanOutcome | None = None
         for attempt in range(attempts):
             self.attempts += 1
-            outcome = rrt.solve(
-                seg.is_valid,
-                self.robot.lower,
-                self.robot.upper,
-                self.start,
-                self.pre,
-                timeout_s,
-                _attempt_seed(self.request.seed, attempt),
-                check_step=CHECK_STEP,
-                segment_cost=cost,
-                check_budget=check_budget,
+            outcome = self._solve(
+                seg, self.start, self.pre, timeout_s, _attempt_seed(self.request.seed, attempt),
+                cost, check_budget,
             )
             self.checks += outcome.validity_checks
             self.rrt_s += outcome.planning_s
@@ -102,39 +91,59 @@ class Search(ActionSegments):
         self, seg: Segment, cost: SegmentCost, timeout_s: float, check_budget: int | None
     ) -> rrt.PlanOutcome | None:
         """Up, across and down (overhead.py), tried before any search when the straight
-        move is blocked; None when the direct move is free or this way is not."""
-        check = self._counted(seg)
-        if segment_is_valid(check, self.start, self.pre, CHECK_STEP):
+        move is blocked; None when the direct move is free or this way is not. The
+        search across gets 1/`across_share` of the time and checks of one search."""
+        check, step, share = self._counted(seg), self.options.check_step, self.options.across_share
+        if segment_is_valid(check, self.start, self.pre, step):
             return None  # the search's own first test takes it
         t0 = time.perf_counter()
         ik = IkSolver(self.robot, pose_to_se3(self.scene.robot.base))
         seed = _attempt_seed(self.request.seed, 0)
 
         def across(a: Vector, b: Vector) -> list[Vector] | None:
-            out = rrt.solve(
-                seg.is_valid,
-                self.robot.lower,
-                self.robot.upper,
-                a,
-                b,
-                timeout_s / 2,
-                seed,
-                check_step=CHECK_STEP,
-                segment_cost=cost,
-                check_budget=None if check_budget is None else max(1, check_budget // 2),
-            )
+            budget = None if check_budget is None else max(1, check_budget // share)
+            out = self._solve(seg, a, b, timeout_s / share, seed, cost, budget)
             self.checks += out.validity_checks
             return out.path
 
-        path = over_the_top(check, ik, self.start, self.pre, self._clear_z(ik), CHECK_STEP, across)
+        path = over_the_top(check, ik, self.start, self.pre, self._clear_z(ik), step, across)
         if path is not None:
-            path = shortcut(path, check, np.random.default_rng(seed), CHECK_STEP, cost=cost)
+            rng = np.random.default_rng(seed)
+            path = shortcut(path, check, rng, step, self.options.shortcut_iterations, cost)
             path[0], path[-1] = self.start, self.pre
         elapsed = time.perf_counter() - t0
         self.rrt_s += elapsed
         if path is None:
             return None
         return rrt.PlanOutcome(path, "overhead", 0, elapsed, len(path))
+
+    def _solve(
+        self,
+        seg: Segment,
+        a: Vector,
+        b: Vector,
+        timeout_s: float,
+        seed: int,
+        cost: SegmentCost,
+        check_budget: int | None,
+    ) -> rrt.PlanOutcome:
+        """One RRT-Connect search a -> b in `seg`, with this call's options."""
+        opts = self.options
+        return rrt.solve(
+            seg.is_valid,
+            self.robot.lower,
+            self.robot.upper,
+            a,
+            b,
+            timeout_s,
+            seed,
+            resolution=opts.resolution,
+            check_step=opts.check_step,
+            shortcut_iterations=opts.shortcut_iterations,
+            segment_cost=cost,
+            check_budget=check_budget,
+            simplify_rounds=opts.simplify_rounds,
+        )
 
     def _clear_z(self, ik: IkSolver) -> Callable[[Vector], float]:
         """The tool height at which the hand, and what it holds, clear every object."""

@@ -30,24 +30,8 @@ from services.geometry.ik import IkSolver
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner import clearance as room
-from services.motion_planner.smoothing import DEFAULT_CHECK_STEP, Validity, Vector
-
-CHECK_STEP = DEFAULT_CHECK_STEP
-# A start this far outside a joint limit is taken as sensor/tracking noise and clamped.
-START_LIMIT_TOLERANCE = 1e-3
-# An object counts as standing on a surface when its bottom is this close to the top.
-SUPPORT_TOLERANCE = 0.02
-
-# A carried object is kept within this tilt (rad) of how it was picked, as one carries
-# a glass: a free joint-space path may roll the wrist and swing a 0.2 m cylinder
-# through 100 degrees, which no real two-finger grip holds (measured in the
-# simulator: it slid and was set down toppled). Pick and place keep it upright.
-# One picked lying (knocked over) is righted on the way: its limit is the tilt it
-# starts the carry with, plus CARRY_TILT_SLACK, so it may only come nearer upright.
-MAX_CARRY_TILT = 0.3
-CARRY_TILT_SLACK = 0.05
-# How far (rad, per joint) from a start in contact its contacts are tolerated.
-ESCAPE_RADIUS = 0.15
+from services.motion_planner.options import DEFAULT_OPTIONS, MotionPlannerOptions
+from services.motion_planner.smoothing import Validity, Vector
 
 
 @dataclass(frozen=True)
@@ -57,22 +41,25 @@ class Segment:
     world: CollisionWorld
     ignore: frozenset[str] = frozenset()
     held_may_touch: frozenset[str] = frozenset()
-    # The held object's axis in the tool frame, when the segment must keep it upright.
+    # The held object's axis in the tool frame, when the segment must keep it upright
+    # (within `max_tilt`, rad: MotionPlannerOptions.max_carry_tilt, or more for an
+    # object picked lying).
     carried_axis: Vector | None = None
-    max_tilt: float = MAX_CARRY_TILT
+    max_tilt: float = DEFAULT_OPTIONS.max_carry_tilt
     # A start that already touches objects (one that settled against the hand after a
-    # place, or the hand left within the safety margin of one): near it, those
-    # contacts are allowed, so the arm can move away instead of being stuck. A start
-    # in a surface or in itself is still a failure.
+    # place, or the hand left within the safety margin of one): within `escape_radius`
+    # (rad, per joint) of it, those contacts are allowed, so the arm can move away
+    # instead of being stuck. A start in a surface or in itself is still a failure.
     escape_from: Vector | None = None
     escape_ignore: frozenset[str] = frozenset()
+    escape_radius: float = DEFAULT_OPTIONS.escape_radius
     # A carry's first search also keeps room around what it carries (clearance.py).
     clearance: room.CarryClearance | None = None
 
     def is_valid(self, q: Vector) -> bool:
         ignore = self.ignore
         if self.escape_from is not None and float(np.max(np.abs(q - self.escape_from))) <= (
-            ESCAPE_RADIUS
+            self.escape_radius
         ):
             ignore = ignore | self.escape_ignore
         if not self.world.is_valid(q, ignore, self.held_may_touch):
@@ -98,8 +85,9 @@ class ActionSegments:
     """The parsed request, its segments and the counted validity checks (see the
     module docstring); the planner's parts extend it."""
 
-    def __init__(self, request: MotionRequest) -> None:
+    def __init__(self, request: MotionRequest, options: MotionPlannerOptions) -> None:
         self.request = request
+        self.options = options
         state, g = request.state, request.geometry
         self.scene = state.scene
         self.robot = load_robot(self.scene.robot.name)
@@ -107,10 +95,10 @@ class ActionSegments:
         self.object_ids = {o.id for o in self.scene.objects}
         if g.object_id not in self.object_ids:
             raise ValueError(f"geometry.object_id: unknown object {g.object_id!r}")
-        self.start = _arm_q("state.q", state.q, self.robot, START_LIMIT_TOLERANCE)
-        self.pre = _arm_q("geometry.pre_q", g.pre_q, self.robot)
-        self.q = _arm_q("geometry.q", g.q, self.robot)
-        self.post = _arm_q("geometry.post_q", g.post_q, self.robot)
+        self.start = _arm_q("state.q", state.q, self.robot, options.start_limit_tolerance)
+        self.pre = _arm_q("geometry.pre_q", g.pre_q, self.robot, options.limit_tolerance)
+        self.q = _arm_q("geometry.q", g.q, self.robot, options.limit_tolerance)
+        self.post = _arm_q("geometry.post_q", g.post_q, self.robot, options.limit_tolerance)
         if self.kind == "pick" and state.held is not None:
             raise ValueError(
                 f"state.held: cannot {g.action.name} {g.object_id!r} while holding "
@@ -125,21 +113,25 @@ class ActionSegments:
         self._ik_solver: IkSolver | None = None
 
     def _segments(self) -> tuple[Segment, Segment, Segment]:
-        state, g = self.request.state, self.request.geometry
+        state, g, opts = self.request.state, self.request.geometry, self.options
         approach_world = CollisionWorld(self.robot, state)
-        approach = Segment(approach_world, carried_axis=self._carried_axis())
+        approach = self._segment(approach_world, carried_axis=self._carried_axis())
         if approach.carried_axis is not None:
-            started = approach.tilt(self.start) + CARRY_TILT_SLACK
-            approach = replace(approach, max_tilt=max(MAX_CARRY_TILT, started))
+            started = approach.tilt(self.start) + opts.carry_tilt_slack
+            approach = replace(approach, max_tilt=max(opts.max_carry_tilt, started))
         if self.kind == "pick":
-            engage = Segment(approach_world, ignore=frozenset({g.object_id}))
+            engage = self._segment(approach_world, ignore=frozenset({g.object_id}))
             lifted = state.model_copy(
                 update={"held": HeldObject(object_id=g.object_id, grasp=g.grasp)}
             )
-            support = _support_of(self.scene, g, self.scene.object(g.object_id).pose)
-            retreat = Segment(CollisionWorld(self.robot, lifted), held_may_touch=support)
+            support = _support_of(
+                self.scene, g, self.scene.object(g.object_id).pose, opts.support_tolerance
+            )
+            retreat = self._segment(CollisionWorld(self.robot, lifted), held_may_touch=support)
         else:
-            engage = Segment(approach_world, held_may_touch=frozenset({self._destination()}))
+            engage = self._segment(
+                approach_world, held_may_touch=frozenset({self._destination()})
+            )
             assert g.placement is not None
             objects = [
                 o.model_copy(update={"pose": g.placement}) if o.id == g.object_id else o
@@ -148,10 +140,28 @@ class ActionSegments:
             released = WorldState(
                 scene=self.scene.model_copy(update={"objects": objects}), q=state.q, held=None
             )
-            retreat = Segment(
+            retreat = self._segment(
                 CollisionWorld(self.robot, released), ignore=frozenset({g.object_id})
             )
         return approach, engage, retreat
+
+    def _segment(
+        self,
+        world: CollisionWorld,
+        *,
+        ignore: frozenset[str] = frozenset(),
+        held_may_touch: frozenset[str] = frozenset(),
+        carried_axis: Vector | None = None,
+    ) -> Segment:
+        """A segment with this call's options' tilt limit and escape radius."""
+        return Segment(
+            world,
+            ignore=ignore,
+            held_may_touch=held_may_touch,
+            carried_axis=carried_axis,
+            max_tilt=self.options.max_carry_tilt,
+            escape_radius=self.options.escape_radius,
+        )
 
     def _carried_axis(self) -> Vector | None:
         """The held object's up axis in the tool frame (its z, as it stood), if any."""
@@ -164,7 +174,7 @@ class ActionSegments:
         """The surface a place puts its object on (the failure's target)."""
         g = self.request.geometry
         assert g.placement is not None
-        found = sorted(_support_of(self.scene, g, g.placement))
+        found = sorted(_support_of(self.scene, g, g.placement, self.options.support_tolerance))
         if found:
             return found[0]
         others = [a for a in g.action.args if a != g.object_id]
@@ -194,7 +204,7 @@ def _action_kind(name: str) -> Literal["pick", "place"]:
     raise ValueError(f"geometry.action.name: {name!r} is not one of {known}")
 
 
-def _arm_q(field: str, q: list[float], robot: RobotModel, tolerance: float = 1e-6) -> Vector:
+def _arm_q(field: str, q: list[float], robot: RobotModel, tolerance: float) -> Vector:
     """`q` as an arm vector clamped into the limits, if it is within `tolerance` of them."""
     arr = np.asarray(q, dtype=np.float64)
     if arr.shape != (robot.nq,):
@@ -210,9 +220,12 @@ def _arm_q(field: str, q: list[float], robot: RobotModel, tolerance: float = 1e-
     return np.clip(arr, robot.lower, robot.upper)
 
 
-def _support_of(scene: Scene, g: ActionGeometry, pose: Pose) -> frozenset[str]:
+def _support_of(
+    scene: Scene, g: ActionGeometry, pose: Pose, tolerance: float
+) -> frozenset[str]:
     """The surface the moved object stands on at `pose`: the one the action names (a
-    surface, or a slot's surface), else the one whose top is at the object's bottom."""
+    surface, or a slot's surface), else the one whose top is within `tolerance` (m) of
+    the object's bottom."""
     slot_owner = {slot.id: s.id for s in scene.surfaces for slot in s.slots}
     surfaces = {s.id for s in scene.surfaces}
     named = {
@@ -229,7 +242,7 @@ def _support_of(scene: Scene, g: ActionGeometry, pose: Pose) -> frozenset[str]:
         local = pose_to_se3(s.pose).actInv(np.array(pose.xyz, dtype=np.float64))
         inside = abs(local[0]) <= s.size[0] / 2 and abs(local[1]) <= s.size[1] / 2
         gap = abs(bottom - s.top_z())
-        if inside and gap <= SUPPORT_TOLERANCE and (best is None or gap < best[0]):
+        if inside and gap <= tolerance and (best is None or gap < best[0]):
             best = (gap, s.id)
     return frozenset({best[1]}) if best else frozenset()
 

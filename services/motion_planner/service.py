@@ -2,10 +2,20 @@
 
 from __future__ import annotations
 
+from functools import partial
+
 from services.common.config import BusConfig
 from services.common.runtime import run_service
 from services.motion_planner.core import plan_motion
+from services.motion_planner.options import DEFAULT_OPTIONS, MotionPlannerOptions
 
 
-def main(config: BusConfig, instance: str | None = None, workers: int = 2) -> None:
-    run_service("motion_planner", config, {"plan": plan_motion}, instance, workers)
+def main(
+    config: BusConfig,
+    instance: str | None = None,
+    workers: int = 2,
+    options: MotionPlannerOptions = DEFAULT_OPTIONS,
+) -> None:
+    """Serve `plan` with one options object for every request (the defaults unless told)."""
+    plan = partial(plan_motion, options=options)
+    run_service("motion_planner", config, {"plan": plan}, instance, workers)

@@ -20,6 +20,7 @@ from services.geometry.segments import (
     path_is_valid,
     segment_is_valid,
 )
+from services.motion_planner.options import DEFAULT_OPTIONS
 
 __all__ = [
     "DEFAULT_CHECK_STEP",
@@ -65,7 +66,7 @@ def shortcut(
     is_valid: Validity,
     rng: np.random.Generator,
     step: float = DEFAULT_CHECK_STEP,
-    iterations: int = 60,
+    iterations: int = DEFAULT_OPTIONS.shortcut_iterations,
     cost: SegmentCost = euclidean_cost,
 ) -> list[Vector]:
     """Random shortcutting: replace the stretch between two random points of the path by

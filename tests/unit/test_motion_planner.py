@@ -20,15 +20,14 @@ from services.geometry.robot import load_robot
 from services.geometry.timing import curve_parameterize, segment_duration
 from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.motion_planner import (
+    MotionPlannerOptions,
     blended_parameterize,
-    clearance,
     plan_motion,
     plan_motion_with_stats,
     solve,
     time_parameterize,
 )
-from services.motion_planner.clearance import CARRY_CLEARANCE, CarryClearance
-from services.motion_planner.core import MAX_CARRY_TILT
+from services.motion_planner.clearance import CarryClearance
 from services.motion_planner.overhead import over_the_top
 from services.motion_planner.rrt import plan_path
 from services.motion_planner.smoothing import (
@@ -41,6 +40,7 @@ from services.motion_planner.smoothing import (
 )
 
 FINE = 0.002  # rad: a much finer re-check than the planner's own 0.02
+OPTIONS = MotionPlannerOptions()  # the defaults, as the service serves them
 
 # ------------------------------------------------------------ a toy 7-D world
 
@@ -424,6 +424,15 @@ def test_bad_motion_requests_name_the_field(scene: Scene) -> None:
         plan_motion(MotionRequest(state=_home_state(scene), geometry=bad))
 
 
+def test_bad_planner_options_name_the_field() -> None:
+    with pytest.raises(ValueError, match="carry_clearance"):
+        MotionPlannerOptions(carry_clearance=0.0)
+    with pytest.raises(ValueError, match="resolution"):
+        MotionPlannerOptions(resolution=2.0)
+    with pytest.raises(ValueError, match="line_refinements"):
+        MotionPlannerOptions(line_refinements=())
+
+
 # ------------------------------------------------------- over the clutter
 
 
@@ -531,17 +540,17 @@ def test_a_neighbour_closer_than_the_carry_clearance_is_refused_away_from_the_en
             update={"scene": scene.model_copy(update={"objects": [*scene.objects, near]})}
         )
 
-    close = with_neighbour(SAFETY_MARGIN + CARRY_CLEARANCE / 2)
+    close = with_neighbour(SAFETY_MARGIN + OPTIONS.carry_clearance / 2)
     assert CollisionWorld(robot, close).is_valid(q)  # the safety margin alone lets it pass
     assert not _carry_clearance(close, [np.array(PICK_POST)]).is_clear(q)
     # Straight above an end of the carry, neighbours may stand that close.
     assert _carry_clearance(close, [np.array(PICK_POST), q]).is_clear(q)
-    roomy = with_neighbour(SAFETY_MARGIN + CARRY_CLEARANCE + 0.005)
+    roomy = with_neighbour(SAFETY_MARGIN + OPTIONS.carry_clearance + 0.005)
     assert _carry_clearance(roomy, [np.array(PICK_POST)]).is_clear(q)
 
 
 def test_a_carry_keeps_its_clearance_where_it_can_and_does_without_where_it_cannot(
-    scene: Scene, monkeypatch: pytest.MonkeyPatch
+    scene: Scene,
 ) -> None:
     holding = _holding_state(scene)
     req = MotionRequest(state=holding, geometry=_place(scene), seed=0)
@@ -553,8 +562,7 @@ def test_a_carry_keeps_its_clearance_where_it_can_and_does_without_where_it_cann
 
     # No room anywhere away from the ends: the carry is searched for again, as tight
     # as the safety margin allows.
-    monkeypatch.setattr(clearance, "CARRY_CLEARANCE", 1.0)
-    tight, tight_stats = plan_motion_with_stats(req)
+    tight, tight_stats = plan_motion_with_stats(req, MotionPlannerOptions(carry_clearance=1.0))
     assert tight.status == "ok" and tight.approach is not None, tight.failure
     assert tight_stats.attempts >= 2
     lifted = CollisionWorld(load_robot("panda"), holding)
@@ -710,7 +718,7 @@ def test_a_carry_over_a_wall_keeps_moving_through_its_corners_and_stays_upright(
         qs = np.array(sample)
         assert carry.is_valid(qs)
         tilt = math.acos(min(1.0, float(ik.tool_pose(qs).rotation[2] @ axis)))
-        assert tilt <= MAX_CARRY_TILT + 1e-9
+        assert tilt <= OPTIONS.max_carry_tilt + 1e-9
     v, _ = _finite_differences(reply.approach)
     speed = np.linalg.norm(v, axis=1)
     # Once up to speed, the arm never comes to rest until it slows for the end (the
