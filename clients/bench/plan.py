@@ -105,6 +105,7 @@ def parser() -> argparse.ArgumentParser:
     ap.add_argument("--dry-run", action="store_true", help="count the trials and stop")
     ap.add_argument("--no-charts", action="store_true", help="no PNG charts")
     ap.add_argument("--log-dir", type=Path, help="service logs (default .cache/logs/<ns>)")
+    ap.add_argument("--workers", type=int, help="trials at once, instead of the set's")
     return ap
 
 
@@ -146,8 +147,8 @@ def main(argv: list[str]) -> int:
             return 2
         s = manifest.sets[name]
         command = f"rhtamp bench plan {args.manifest} --set {name}"
-        code = run_grid(trials, out, Layout(workers=s.workers, replicas=s.replicas), command,
-                        log_dir=args.log_dir)
+        layout = Layout(workers=args.workers or s.workers, replicas=s.replicas)
+        code = run_grid(trials, out, layout, command, log_dir=args.log_dir)
         if out.exists() and load_records(out):
             write_report(out, with_charts=not args.no_charts)
         if code:
