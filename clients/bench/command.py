@@ -227,6 +227,10 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else list(argv)
     if args[:1] == ["report"]:
         return _report(args[1:])
+    if args[:1] == ["ik"]:
+        from clients.bench.ik import main as ik_main
+
+        return ik_main(args[1:])
     if args[:1] == ["plan"]:
         from clients.bench.plan import main as plan_main
 

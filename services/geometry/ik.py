@@ -23,6 +23,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
@@ -86,6 +87,28 @@ DEFAULT_OPTIONS = IkOptions()
 # For a small move from a known solution (approach stand-off, lift): only the seed, so
 # the result stays on the seed's branch and the Cartesian move stays short in joints.
 LOCAL_OPTIONS = IkOptions(attempts=1, max_iterations=60)
+
+
+class InverseKinematics(Protocol):
+    """What the reasoner and the motion planner ask of an IK solver: the DLS `IkSolver`
+    here, or the closed-form `analytic_ik.AnalyticIk`. Counters say how much work it did."""
+
+    calls: int
+    attempts: int
+    iterations: int
+    skipped: int
+
+    def solve(
+        self, target: pin.SE3, q_seed: npt.ArrayLike, rng: np.random.Generator,
+        options: IkOptions = ...,
+    ) -> FloatArray | None: ...
+
+    def solve_filtered(
+        self, target: pin.SE3, q_seed: npt.ArrayLike, rng: np.random.Generator,
+        accept: Callable[[FloatArray], bool] | None, options: IkOptions = ...,
+    ) -> tuple[FloatArray | None, FloatArray | None]: ...
+
+    def tool_pose(self, q: npt.ArrayLike) -> pin.SE3: ...
 
 
 class IkSolver:
@@ -187,9 +210,9 @@ class IkSolver:
         if options.attempts == 1:
             yield seed  # a local solve: the seed's neighbourhood only
             return
-        yield self._facing(seed, target)
+        yield self.facing(seed, target)
         yield seed
-        yield self._facing(self._robot.home, target)
+        yield self.facing(self._robot.home, target)
         for _ in range(options.attempts - 1):
             yield self._robot.random_q(rng)
 
@@ -202,7 +225,7 @@ class IkSolver:
         d = self._data.oMf[robot.tool_frame_id].translation - robot.reach_origin
         return float(np.arctan2(d[1], d[0]))
 
-    def _facing(self, q: FloatArray, target: pin.SE3) -> FloatArray:
+    def facing(self, q: FloatArray, target: pin.SE3) -> FloatArray:
         """`q` with its first joint turned so the tool faces `target` (base frame)."""
         robot = self._robot
         d = target.translation - robot.reach_origin
@@ -217,11 +240,15 @@ class IkSolver:
 
     def tool_pose(self, q: npt.ArrayLike) -> pin.SE3:
         """Forward kinematics: the tool frame in the world at arm configuration `q`."""
+        return self._base_inv.inverse() * self.local_tool_pose(q)
+
+    def local_tool_pose(self, q: npt.ArrayLike) -> pin.SE3:
+        """Forward kinematics: the tool frame in the robot's base frame."""
         robot = self._robot
         self._fq[self._arm_q] = np.asarray(q, dtype=np.float64)
         pin.forwardKinematics(robot.model, self._data, self._fq)
         pin.updateFramePlacement(robot.model, self._data, robot.tool_frame_id)
-        return self._base_inv.inverse() * self._data.oMf[robot.tool_frame_id]
+        return self._data.oMf[robot.tool_frame_id].copy()
 
     def _descend(self, target: pin.SE3, start: FloatArray, options: IkOptions) -> FloatArray | None:
         robot = self._robot

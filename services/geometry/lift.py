@@ -16,7 +16,7 @@ import numpy as np
 import pinocchio as pin
 
 from proto.scene import Box, MovableObject
-from services.geometry.ik import LOCAL_OPTIONS, IkSolver
+from services.geometry.ik import LOCAL_OPTIONS, InverseKinematics
 from services.geometry.robot import FloatArray
 
 # Height (m) between two configurations of a vertical leg: the joint-space segment
@@ -60,7 +60,7 @@ def clear_tool_z(
 
 
 def vertical_leg(
-    ik: IkSolver, q: FloatArray, to_z: float, whole: bool = True
+    ik: InverseKinematics, q: FloatArray, to_z: float, whole: bool = True
 ) -> list[FloatArray] | None:
     """Configurations from `q` up to the tool at height `to_z` (world), the tool's
     orientation kept, `LEG_STEP` apart; `[q]` when it is there already. Where the IK

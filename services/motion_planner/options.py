@@ -113,6 +113,10 @@ class MotionPlannerOptions:
     # The IK of each waypoint: local, from the one before, no random restarts
     # (geometry's LOCAL_OPTIONS, as the reasoner's pre and post configurations).
     line_ik: IkOptions = LOCAL_OPTIONS
+    # The robot's closed-form IK where it has one instead of the DLS solver, for the
+    # tool's lines and the lifts over the clutter; off until it is judged on a
+    # benchmark set (docs/decisions/0024-analytic-ik.md).
+    analytic_ik: bool = False
     # A tool line is timed in one smooth sweep (no stop at its waypoints) where every
     # sample of the sweep is valid, else it stops at each waypoint
     # (docs/decisions/0014-straight-tool-moves.md).

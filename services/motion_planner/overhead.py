@@ -9,14 +9,14 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from services.geometry.ik import IkSolver
+from services.geometry.ik import InverseKinematics
 from services.geometry.lift import vertical_leg
 from services.motion_planner.smoothing import Validity, Vector, path_is_valid
 
 
 def over_the_top(
     is_valid: Validity,
-    ik: IkSolver,
+    ik: InverseKinematics,
     start: Vector,
     goal: Vector,
     clear_z: Callable[[Vector], float],

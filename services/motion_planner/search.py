@@ -14,7 +14,8 @@ from functools import partial
 
 import numpy as np
 
-from services.geometry.ik import IkSolver
+from services.geometry.analytic_ik import make_ik
+from services.geometry.ik import InverseKinematics
 from services.geometry.lift import clear_tool_z, highest_top
 from services.geometry.timing import segment_duration
 from services.geometry.transforms import pose_to_se3
@@ -97,7 +98,9 @@ class Search(ActionSegments):
         if segment_is_valid(check, self.start, self.pre, step):
             return None  # the search's own first test takes it
         t0 = time.perf_counter()
-        ik = IkSolver(self.robot, pose_to_se3(self.scene.robot.base))
+        ik = make_ik(
+            self.robot, pose_to_se3(self.scene.robot.base), analytic=self.options.analytic_ik
+        )
         seed = _attempt_seed(self.request.seed, 0)
 
         def across(a: Vector, b: Vector) -> list[Vector] | None:
@@ -145,7 +148,7 @@ class Search(ActionSegments):
             simplify_rounds=opts.simplify_rounds,
         )
 
-    def _clear_z(self, ik: IkSolver) -> Callable[[Vector], float]:
+    def _clear_z(self, ik: InverseKinematics) -> Callable[[Vector], float]:
         """The tool height at which the hand, and what it holds, clear every object."""
         held = self.request.state.held
         top = highest_top(self.scene.objects, held.object_id if held else None)

@@ -26,7 +26,7 @@ from proto.messages import (
 )
 from proto.scene import Box, MovableObject, Pose, Scene
 from services.geometry.collision import CollisionWorld
-from services.geometry.ik import IkSolver
+from services.geometry.ik import InverseKinematics
 from services.geometry.robot import RobotModel, load_robot
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner import clearance as room
@@ -110,7 +110,7 @@ class ActionSegments:
         self.attempts = 0
         self.approach_waypoints = 0
         self.rrt_s = 0.0
-        self._ik_solver: IkSolver | None = None
+        self._ik_solver: InverseKinematics | None = None
 
     def _segments(self) -> tuple[Segment, Segment, Segment]:
         state, g, opts = self.request.state, self.request.geometry, self.options

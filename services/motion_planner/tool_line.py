@@ -15,7 +15,8 @@ import numpy as np
 import pinocchio as pin
 
 from proto.messages import Trajectory
-from services.geometry.ik import IkSolver
+from services.geometry.analytic_ik import make_ik
+from services.geometry.ik import InverseKinematics
 from services.geometry.timing import curve_parameterize, time_parameterize
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner.segments import ActionSegments, Segment
@@ -91,7 +92,9 @@ class ToolLine(ActionSegments):
             return swept
         return exact
 
-    def _ik(self) -> IkSolver:
+    def _ik(self) -> InverseKinematics:
         if self._ik_solver is None:
-            self._ik_solver = IkSolver(self.robot, pose_to_se3(self.scene.robot.base))
+            self._ik_solver = make_ik(
+                self.robot, pose_to_se3(self.scene.robot.base), analytic=self.options.analytic_ik
+            )
         return self._ik_solver

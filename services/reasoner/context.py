@@ -9,7 +9,7 @@ from typing import Generic, Literal, Protocol, TypeVar
 import numpy as np
 
 from proto.messages import Action, ActionGeometry, Failure
-from services.geometry.ik import LOCAL_OPTIONS, IkOptions, IkSolver
+from services.geometry.ik import LOCAL_OPTIONS, IkOptions, InverseKinematics
 from services.geometry.robot import FloatArray, RobotModel
 from services.geometry.timing import segment_duration
 
@@ -18,6 +18,9 @@ Reason = Literal["obstructed", "unreachable", "no_placement", "no_path", "not_he
 
 @dataclass(frozen=True)
 class ReasonerOptions:
+    # The robot's closed-form IK where it has one (the Panda, the UR5) instead of the DLS
+    # solver; off until it is judged on a benchmark set (docs/decisions/0024-analytic-ik.md).
+    analytic_ik: bool = False
     ik: IkOptions = IkOptions()
     local_ik: IkOptions = LOCAL_OPTIONS  # pre/post configurations, seeded by the grasp's
     # The IK cache: a hint is reused when its object moved less than this (m, rad).
@@ -113,7 +116,7 @@ class BindContext:
     """One action being bound: its index and action, and the check's shared tools."""
 
     robot: RobotModel
-    ik: IkSolver
+    ik: InverseKinematics
     rng: np.random.Generator
     options: ReasonerOptions
     max_grasps: int

@@ -23,7 +23,8 @@ from proto.messages import (
     HeldObject,
 )
 from proto.scene import Pose
-from services.geometry.ik import IkSolver
+from services.geometry.analytic_ik import make_ik
+from services.geometry.ik import InverseKinematics
 from services.geometry.robot import FloatArray, as_arm_q, load_robot
 from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.reasoner.context import BindContext, Counters, ReasonerOptions
@@ -130,7 +131,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
     _validate(request, world)
 
     base = pose_to_se3(scene.robot.base)
-    ik = IkSolver(robot, base)
+    ik = make_ik(robot, base, analytic=options.analytic_ik)
     counters = Counters()
     geometry: list[ActionGeometry] = []
     failure: Failure | None = None
@@ -203,7 +204,7 @@ def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> 
 
 
 def _bind(
-    ctx: BindContext, world: PredictedWorld, action: Action, ik: IkSolver
+    ctx: BindContext, world: PredictedWorld, action: Action, ik: InverseKinematics
 ) -> ActionGeometry | Failure:
     obj_id, support_id = action.args
     if action.name in PICK_ACTIONS:
