@@ -96,7 +96,7 @@ def solve(
             processes = {s: runs.client.ping(s).pid for s in stack.services}
             executive = runs.start(StartRun(run_id=run_id, request=request, scene=scene))
             result = runs.follow(
-                run_id, executive, request.time_limit_s + FINAL_EVENT_SLACK_S, on_event
+                run_id, executive, request.wall_limit_s() + FINAL_EVENT_SLACK_S, on_event
             )
         finally:
             runs.close()

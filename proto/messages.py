@@ -248,6 +248,12 @@ MAX_HORIZON = 1000
 MAX_SEED = 2**31 - 1
 
 
+# A run is bounded by its planning time, as the paper's Table 1 bounds it ("max
+# planning time 600 sec"), and, so that none runs for ever, its wall time by this many
+# times that (docs/decisions/0025-planning-time-bound.md).
+WALL_LIMIT_FACTOR = 3.0
+
+
 class RunRequest(Message):
     """A problem to solve: a scenario by name, or a whole scene inline.
 
@@ -268,7 +274,11 @@ class RunRequest(Message):
     baseline: StrictBool = False
     seed: Annotated[StrictInt, Field(ge=0, le=MAX_SEED)] = 0
     max_iterations: Annotated[StrictInt, Field(ge=1, le=100000)] = 500
-    time_limit_s: Annotated[StrictFloat, Field(gt=0, le=7200)] = 600.0
+    time_limit_s: Annotated[StrictFloat, Field(gt=0, le=7200)] = Field(
+        default=600.0,
+        description="the bound on the run's planning time (the paper's Table 1); its "
+        f"wall time is bounded by {WALL_LIMIT_FACTOR:g} times this",
+    )
     # Overrides of the scene's perturbation model (None keeps the scene's value).
     move_prob: Annotated[StrictFloat, Field(ge=0, le=1)] | None = None
     grasp_fail_prob: Annotated[StrictFloat, Field(ge=0, le=1)] | None = None
@@ -280,6 +290,12 @@ class RunRequest(Message):
         description=GRASPS_FROM_ABOVE_DOC + ": never, as a last resort (when the paper's "
         "grasps have led to a dead end the resets did not get out of), or always",
     )
+
+
+    def wall_limit_s(self) -> float:
+        """The bound on the run's wall time: planning, the robot's motion and the
+        simulator's work together (docs/decisions/0025-planning-time-bound.md)."""
+        return self.time_limit_s * WALL_LIMIT_FACTOR
 
 
 class StartRun(Message):

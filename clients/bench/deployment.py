@@ -132,7 +132,7 @@ class StackSubmitter:
             result = runs.follow(
                 run_id,
                 executive,
-                trial.time_limit_s + FINAL_EVENT_SLACK_S,
+                trial.request().wall_limit_s() + FINAL_EVENT_SLACK_S,
                 on_event,
                 check=self._check_alive,
             )

@@ -52,5 +52,13 @@ class RunState:
             raise RunFailed("cancelled")
         if self.iteration >= self.settings.max_iterations:
             raise RunFailed(f"no solution within {self.settings.max_iterations} iterations")
-        if time.perf_counter() - self._t0 > self.settings.time_limit_s:
-            raise RunFailed(f"time limit of {self.settings.time_limit_s:.0f} s reached")
+        t = self.timing
+        planning = t.task_planning_s + t.reasoning_s + t.motion_planning_s
+        if planning > self.settings.time_limit_s:
+            raise RunFailed(f"planning time limit of {self.settings.time_limit_s:.0f} s reached")
+        wall = time.perf_counter() - self._t0
+        if wall > self.settings.wall_limit_s:
+            raise RunFailed(
+                f"wall time limit of {self.settings.wall_limit_s:.0f} s reached "
+                f"(planning {planning:.0f} s)"
+            )

@@ -42,6 +42,7 @@ def settings_for(start: StartRun) -> RunSettings:
         seed=r.seed,
         max_iterations=r.max_iterations,
         time_limit_s=r.time_limit_s,
+        wall_limit_s=r.wall_limit_s(),
         grasps_from_above=r.grasps_from_above,
     )
 

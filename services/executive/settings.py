@@ -49,7 +49,8 @@ class RunSettings:
     baseline: bool = False
     seed: int = 0
     max_iterations: int = 500
-    time_limit_s: float = 600.0
+    time_limit_s: float = 600.0  # planning time (RunRequest.time_limit_s)
+    wall_limit_s: float = 1800.0  # RunRequest.wall_limit_s()
     plan_timeout_s: float = 10.0  # the paper's Table 1
     motion_timeout_s: float = 10.0
     motion_attempts: int = 3

@@ -124,11 +124,11 @@ class RunKeeper:
                 self._backend.cancel(run_id, executive, self._settings.call_timeout_s)
             except ServiceError as exc:
                 log.info("run %s: cancel at its deadline: %s", run_id, exc.message)
-            self._fail(run_id, "the run passed its deadline (time limit plus slack)")
+            self._fail(run_id, "the run passed its deadline (its wall time limit plus slack)")
 
     def _deadline_passed(self, run_id: str, started_at: float | None, now: float) -> bool:
         request = self._store.request_of(run_id)
-        limit = request.time_limit_s if request is not None else 0.0
+        limit = request.wall_limit_s() if request is not None else 0.0
         start = started_at if started_at is not None else now
         return now > start + limit + self._settings.deadline_slack_s
 

@@ -4,6 +4,7 @@ the real workers are exercised in tests/e2e)."""
 from __future__ import annotations
 
 import math
+import time
 from typing import Any
 
 import pytest
@@ -780,3 +781,28 @@ def test_a_dead_end_names_the_objects_on_no_surface() -> None:
     fallen.object("object_3").pose = Pose(xyz=(0.36, -1.68, -0.74))  # on the floor
     message = _unsupported(WorldState(scene=fallen, q=Q))
     assert message == "; on no surface: object_3 at (0.36, -1.68, -0.74)"
+
+
+class _SlowWorld(ScriptedWorld):
+    """Reasoning takes 20 ms of wall time a call, executing 20 ms more."""
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        time.sleep(0.02)
+        return super().check(req)
+
+    def execute(self, req: ExecuteRequest) -> ExecuteReply:
+        time.sleep(0.02)
+        return super().execute(req)
+
+
+def test_the_time_bound_is_on_planning_and_a_wall_bound_ends_any_run() -> None:
+    """The paper's Table 1 bounds planning time; the wall time is bounded too, so that
+    a run whose simulator crawls still ends (docs/decisions/0025)."""
+    result, _ = _run(_SlowWorld(), horizon=4, time_limit_s=0.03)
+    assert result.status == "failed" and "planning time limit" in result.message
+    assert result.timing.reasoning_s > 0.03
+    # Planning within its bound, the wall time not: ended by the wall bound.
+    result, _ = _run(_SlowWorld(), horizon=4, time_limit_s=600.0, wall_limit_s=0.05)
+    assert result.status == "failed" and "wall time limit" in result.message
+    # Both bounds wide: the same world succeeds.
+    assert _run(_SlowWorld(), horizon=4)[0].status == "succeeded"

@@ -11,7 +11,14 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from proto.messages import RunAccepted, RunEvent, RunHistory, RunResult, StartRun
+from proto.messages import (
+    WALL_LIMIT_FACTOR,
+    RunAccepted,
+    RunEvent,
+    RunHistory,
+    RunResult,
+    StartRun,
+)
 from services.common.bus import ServiceError
 from services.gateway.app import create_app
 from services.gateway.auth import ApiKeys
@@ -263,11 +270,13 @@ def test_a_run_whose_executive_is_gone_or_restarted_is_failed_with_the_reason(
 
 
 def test_a_run_past_its_deadline_is_cancelled_and_failed(tmp_path: Path) -> None:
+    """The deadline is the run's wall time limit (WALL_LIMIT_FACTOR times its planning
+    time limit) plus the slack."""
     ex = Executives()
     http, store, keeper, clock = _gateway(tmp_path, ex, deadline_slack_s=10.0)
     run_id = http.post("/v1/runs", json={**RUN, "time_limit_s": 5.0}, headers=auth()).json()["id"]
     keeper.tick()
-    clock.t += 14
+    clock.t += 5.0 * WALL_LIMIT_FACTOR + 10.0 - 1.0  # its wall time limit, plus the slack
     keeper.tick()
     assert store.status(run_id) == "running"
     clock.t += 2
