@@ -15,6 +15,7 @@ comes first (docs/decisions/0024-analytic-ik.md).
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -131,7 +132,8 @@ class AnalyticIk:
         self.calls += 1
         robot = self._robot
         local = self._base_inv * target
-        if np.linalg.norm(local.translation - robot.reach_origin) > robot.reach_radius:
+        out = local.translation - robot.reach_origin
+        if float(out @ out) > robot.reach_radius**2:
             return None, None
         seed = np.asarray(q_seed, dtype=np.float64)
         if seed.shape != (robot.nq,):
@@ -365,6 +367,17 @@ class _WristCircle:
         return np.asarray((d >= self._near) & (d <= self._far))
 
 
+@functools.lru_cache(maxsize=8)
+def _span_key(lower: bytes, upper: bytes) -> bool:
+    lo, hi = np.frombuffer(lower), np.frombuffer(upper)
+    return bool(np.all(hi - lo <= 2.0 * math.pi + 1e-5))
+
+
+def _at_most_a_turn(lower: FloatArray, upper: FloatArray) -> bool:
+    """Whether no joint's range spans more than a turn (asked once per robot)."""
+    return _span_key(lower.tobytes(), upper.tobytes())
+
+
 _TURNS = 2.0 * math.pi * np.array([-1.0, 0.0, 1.0])[:, None, None]
 
 
@@ -374,7 +387,7 @@ def _within_limits(
     """Each row of `qs` with every joint moved by whole turns into the limits (to the
     value nearest `near` where a joint's range spans more than a turn); a row with a
     joint that has no such value becomes NaN."""
-    if np.all(upper - lower <= 2.0 * math.pi + 1e-5):
+    if _at_most_a_turn(lower, upper):
         # The libraries answer in (-pi, pi] or within the limits already: at most a
         # rounding of the limits' last digit (the UR5's are +-3.14159) to clip.
         out = np.clip(qs, lower, upper)

@@ -125,6 +125,7 @@ class IkSolver:
         self.attempts = 0
         self.iterations = 0
         self.skipped = 0  # calls answered by the wrist's reach alone (`_wrist_reaches`)
+        self._azimuth_of: tuple[bytes, float] = (b"", 0.0)
         # How the tool's azimuth about the first joint follows that joint (+1 or -1: the
         # joint's axis points up or down), measured once at home.
         turned = robot.home.copy()
@@ -217,7 +218,16 @@ class IkSolver:
             yield self._robot.random_q(rng)
 
     def _azimuth(self, q: FloatArray) -> float:
-        """The tool's direction (rad) seen from the first joint, in the base frame."""
+        """The tool's direction (rad) seen from the first joint, in the base frame; the
+        last answer is kept, as the many targets of one binding share their seed."""
+        key = q.tobytes()
+        if key == self._azimuth_of[0]:
+            return self._azimuth_of[1]
+        value = self._azimuth_uncached(q)
+        self._azimuth_of = (key, value)
+        return value
+
+    def _azimuth_uncached(self, q: FloatArray) -> float:
         robot = self._robot
         self._fq[self._arm_q] = q
         pin.forwardKinematics(robot.model, self._data, self._fq)
