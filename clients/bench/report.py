@@ -290,7 +290,8 @@ def render(
         f"# Benchmark results{f': {source}' if source else ''}",
         "",
         f"{len(recs)} trials, {ok} succeeded."
-        + (f" Per-trial time bound: {bounds}." if recs else ""),
+        + (f" Per-trial time bound: {bounds} (of planning time since docs/decisions/0025; "
+           "of wall time before)." if recs else ""),
         _span(recs),
         "",
         "Rates count every trial of a cell. Times are over its successful trials only. "
