@@ -11,6 +11,7 @@ import yaml
 from clients.scenario_tools import (
     convert_non_monotonic,
     convert_sort_clutter,
+    generate_set,
     main,
     non_monotonic_scene,
 )
@@ -227,3 +228,15 @@ def test_committed_sort_clutter_scene_matches_the_reference_file(tmp_path: Path)
     out = tmp_path / "8_cylinders.yaml"
     convert_sort_clutter(REFERENCE_DIR / "sort_clutter" / "final.yaml", out)
     assert load_scene(str(out)) == load_scene("sort_clutter/8_cylinders")
+
+
+def test_the_committed_validation_set_is_what_generate_set_makes(tmp_path: Path) -> None:
+    """scenarios/validation/ is drawn once from fixed seeds (docs/decisions/0023): made
+    again, every file is the same, so no instance was edited after it was drawn."""
+    out = tmp_path / "validation"
+    assert generate_set([20, 25, 30, 35, 40, 45, 50], 5, 20261220, out) == 35
+    committed = Path(__file__).resolve().parents[2] / "scenarios" / "validation"
+    made = sorted(p.relative_to(out) for p in out.rglob("*.yaml"))
+    assert made == sorted(p.relative_to(committed) for p in committed.rglob("*.yaml"))
+    for rel in made:
+        assert (out / rel).read_text() == (committed / rel).read_text(), rel
