@@ -248,9 +248,7 @@ MAX_HORIZON = 1000
 MAX_SEED = 2**31 - 1
 
 
-# A run is bounded by its planning time, as the paper's Table 1 bounds it ("max
-# planning time 600 sec"), and, so that none runs for ever, its wall time by this many
-# times that (docs/decisions/0025-planning-time-bound.md).
+# A run's wall time is bounded by this many times its planning bound (docs/decisions/0025).
 WALL_LIMIT_FACTOR = 3.0
 
 
@@ -293,8 +291,7 @@ class RunRequest(Message):
 
 
     def wall_limit_s(self) -> float:
-        """The bound on the run's wall time: planning, the robot's motion and the
-        simulator's work together (docs/decisions/0025-planning-time-bound.md)."""
+        """The bound on the run's wall time: planning, motion and simulation together."""
         return self.time_limit_s * WALL_LIMIT_FACTOR
 
 

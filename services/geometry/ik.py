@@ -111,7 +111,28 @@ class InverseKinematics(Protocol):
     def tool_pose(self, q: npt.ArrayLike) -> pin.SE3: ...
 
 
-class IkSolver:
+class SolvesFromFiltered:
+    """`solve` for a solver that has `solve_filtered`: the same search, nothing refused."""
+
+    def solve_filtered(
+        self, target: pin.SE3, q_seed: npt.ArrayLike, rng: np.random.Generator,
+        accept: Callable[[FloatArray], bool] | None, options: IkOptions = DEFAULT_OPTIONS,
+    ) -> tuple[FloatArray | None, FloatArray | None]:
+        raise NotImplementedError
+
+    def solve(
+        self,
+        target: pin.SE3,
+        q_seed: npt.ArrayLike,
+        rng: np.random.Generator,
+        options: IkOptions = DEFAULT_OPTIONS,
+    ) -> FloatArray | None:
+        """An arm q within limits whose tool frame is at `target` (world frame), or None."""
+        accepted, _rejected = self.solve_filtered(target, q_seed, rng, None, options)
+        return accepted
+
+
+class IkSolver(SolvesFromFiltered):
     """IK for one robot; owns its pinocchio Data (one per thread) and counts its work."""
 
     def __init__(self, robot: RobotModel, base: pin.SE3 | None = None) -> None:
@@ -133,17 +154,6 @@ class IkSolver:
         self._turn_sign = (
             1.0 if _wrap(self._azimuth(turned) - self._azimuth(robot.home)) > 0 else -1.0
         )
-
-    def solve(
-        self,
-        target: pin.SE3,
-        q_seed: npt.ArrayLike,
-        rng: np.random.Generator,
-        options: IkOptions = DEFAULT_OPTIONS,
-    ) -> FloatArray | None:
-        """An arm q within limits whose tool frame is at `target` (world frame), or None."""
-        accepted, _rejected = self.solve_filtered(target, q_seed, rng, None, options)
-        return accepted
 
     def solve_filtered(
         self,
