@@ -47,11 +47,15 @@ def stop_signals() -> Iterator[threading.Event]:
             signal.signal(s, h)
 
 
-def parser_for(service: str, description: str) -> argparse.ArgumentParser:
+def parser_for(
+    service: str, description: str, workers: int = 2
+) -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog=f"python -m services.{service}", description=description)
     BusConfig.add_arguments(ap)
     ap.add_argument("--instance", help="instance name (default: RHTAMP_INSTANCE or host-id)")
-    ap.add_argument("--workers", type=int, default=2, help="requests served at once")
+    ap.add_argument(
+        "--workers", type=int, default=workers, help=f"requests served at once ({workers})"
+    )
     return ap
 
 
@@ -81,8 +85,11 @@ def run_service(
             log.info("%s/%s stopping", service, inst)
 
 
-def service_cli(service: str, main: Callable[[BusConfig, str | None, int], None]) -> None:
-    """Parse the standard service flags and run `main(config, instance, workers)`."""
-    args = parser_for(service, f"run the rhtamp {service} service").parse_args()
+def service_cli(
+    service: str, main: Callable[[BusConfig, str | None, int], None], workers: int = 2
+) -> None:
+    """Parse the standard service flags and run `main(config, instance, workers)`;
+    `workers` is the service's default for `--workers`."""
+    args = parser_for(service, f"run the rhtamp {service} service", workers).parse_args()
     setup_logging(service)
     main(BusConfig.from_args(args), args.instance, args.workers)

@@ -11,9 +11,13 @@ import zenoh
 from proto.keys import hold_key
 from services.common.config import BusConfig
 from services.common.runtime import default_instance, run_service
-from services.simulator.registry import Simulator
+from services.simulator.registry import RegistryLimits, Simulator
 
 REAP_INTERVAL_S = 30.0
+# A thread per world it may hold: calls on different worlds never queue behind each
+# other, so a run's short observe never waits out another run's long execute
+# (docs/decisions/0026-simulator-workers.md).
+WORKERS = RegistryLimits().max_worlds
 
 
 class HoldTokens:
@@ -46,7 +50,7 @@ class HoldTokens:
                 token.undeclare()
 
 
-def main(config: BusConfig, instance: str | None = None, workers: int = 2) -> None:
+def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS) -> None:
     inst = instance or default_instance("simulator")
     holds = HoldTokens(config.namespace, inst)
     sim = Simulator(on_hold=holds.hold, on_release=holds.release)

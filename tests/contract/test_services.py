@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 import time
 
 import pytest
@@ -14,16 +15,19 @@ from proto.messages import (
     CheckRequest,
     CreateWorld,
     ErrorInfo,
+    ExecuteReply,
     ExecuteRequest,
     Fact,
     Message,
     MotionRequest,
+    Observation,
     PlanRequest,
     RunHistoryRequest,
     RunRef,
     RunRequest,
     StartRun,
     Trajectory,
+    WorldCreated,
     WorldState,
 )
 from proto.scene import Pose
@@ -165,3 +169,37 @@ def test_call_to_a_stopped_service_is_unavailable(spawn: Spawn, client: Client) 
     with pytest.raises(ServiceError) as info:
         client.call("reasoner", name, req, method("reasoner", name).reply, timeout_s=2.0)
     assert info.value.code == "unavailable"
+
+
+def test_simulator_answers_one_world_while_others_execute(spawn: Spawn, client: Client) -> None:
+    """Two long executes on two worlds do not hold up an observe of a third: the
+    observe's reply comes while both executes are still running."""
+    spawn("simulator")
+    long_hold = Trajectory(t=[0.0, 20.0], q=[HOME, HOME])
+    for run_id in ("w1", "w2", "w3"):
+        client.call("simulator", "create", CreateWorld(run_id=run_id, scene=SCENE), WorldCreated)
+    done: list[str] = []
+
+    def execute(run_id: str) -> None:
+        req = ExecuteRequest(
+            run_id=run_id,
+            action=Action(name="pick", args=["object_2", "table"]),
+            object_id="object_2",
+            gripper="open",
+            approach=long_hold,
+            engage=HOLD,
+            retreat=HOLD,
+        )
+        client.call("simulator", "execute", req, ExecuteReply)
+        done.append(run_id)
+
+    threads = [threading.Thread(target=execute, args=(r,)) for r in ("w1", "w2")]
+    for t in threads:
+        t.start()
+    time.sleep(0.5)  # both executes have reached the simulator
+    obs = client.call("simulator", "observe", RunRef(run_id="w3"), Observation)
+    finished_before_observe = list(done)
+    for t in threads:
+        t.join()
+    assert obs.sim_time_s < long_hold.duration and len(obs.objects) == len(SCENE.objects)
+    assert finished_before_observe == [] and sorted(done) == ["w1", "w2"]
