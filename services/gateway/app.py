@@ -9,7 +9,7 @@ from services.gateway.auth import ApiKeys
 from services.gateway.backend import Backend
 from services.gateway.keeper import RunKeeper
 from services.gateway.limits import BodyLimit
-from services.gateway.routers import health, runs
+from services.gateway.routers import docs, health, runs
 from services.gateway.settings import GatewaySettings
 from services.gateway.store import RunStore
 
@@ -25,6 +25,9 @@ def create_app(
         title="rhtamp",
         version="0.1.0",
         description="Receding Horizon Task and Motion Planning: submit problems, follow runs.",
+        # Served by routers/docs.py from local assets, not FastAPI's CDN pages.
+        docs_url=None,
+        redoc_url=None,
     )
     app.state.settings, app.state.backend, app.state.store = settings, backend, store
     app.state.keeper, app.state.api_keys = keeper, api_keys
@@ -32,4 +35,5 @@ def create_app(
     errors.install(app)
     app.include_router(runs.router)
     app.include_router(health.router)
+    docs.install(app)
     return app

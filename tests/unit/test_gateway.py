@@ -4,6 +4,7 @@ the real services)."""
 
 from __future__ import annotations
 
+import re
 import sqlite3
 from pathlib import Path
 from typing import Any
@@ -369,3 +370,19 @@ def test_keys_must_be_configured_and_well_formed() -> None:
         ApiKeys.parse("a:short")
     assert ApiKeys.parse(KEYS).who(BOB) == "bob"
     assert ApiKeys.parse(KEYS).who(BOB + "x") is None
+
+
+def test_api_pages_load_every_asset_from_the_deployment(tmp_path: Path) -> None:
+    """/docs and /redoc name no CDN: every script and style they load is served here."""
+    http, _, _, _ = _gateway(tmp_path, Executives())
+    for page, needed in (("/docs", "swagger-ui-bundle.js"), ("/redoc", "redoc.standalone.js")):
+        r = http.get(page)
+        assert r.status_code == 200 and "text/html" in r.headers["content-type"]
+        assets = re.findall(r'(?:src|href)="([^"]+)"', r.text)
+        assert any(a.endswith(needed) for a in assets), assets
+        for url in assets:
+            assert url.startswith("/"), f"{page} loads {url} from elsewhere"
+            got = http.get(url)
+            assert got.status_code == 200 and len(got.content) > 1000, url
+    assert http.get("/docs/oauth2-redirect").status_code == 200
+    assert "/docs" not in http.get("/openapi.json").json()["paths"]
