@@ -144,6 +144,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
                 grasp_fail_prob=args.grasp_fail_prob,
                 perception_noise=args.perception_noise,
                 grasps_from_above=args.grasps_from_above,
+                realtime=args.realtime,
             )
             result, processes = solve(
                 req, as_json=args.json, events_file=args.events, secure=not args.plain_bus
@@ -230,6 +231,10 @@ def main(argv: list[str] | None = None) -> int:
         "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES, default="last_resort",
         help="beyond the paper: steep grasps of a cylinder's top when every side grasp is "
         "blocked; as a last resort (default: when the run would fail otherwise), always or never",
+    )
+    s.add_argument(
+        "--realtime", action="store_true",
+        help="execute at the robot's own speed, so wall time is what a real cell would see",
     )
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")

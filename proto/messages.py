@@ -199,6 +199,8 @@ class CreateWorld(Message):
     run_id: RunId
     scene: Scene
     seed: int = 0
+    # Pace execution at the robot's own speed (RunRequest.realtime); physics unchanged.
+    realtime: bool = False
 
 
 class WorldCreated(Message):
@@ -283,6 +285,11 @@ class RunRequest(Message):
     perception_noise: Annotated[StrictFloat, Field(ge=0, le=0.05)] | None = Field(
         default=None, description="std dev of perceived positions, metres"
     )
+    realtime: StrictBool = Field(
+        default=False,
+        description="execute at the robot's own speed, so that wall time is what a real "
+        "cell would see; the decisions are the same either way",
+    )
     grasps_from_above: GraspsFromAbove = Field(
         default="last_resort",
         description=GRASPS_FROM_ABOVE_DOC + ": never, as a last resort (when the paper's "
@@ -315,6 +322,11 @@ class Timing(Message):
     motion_planning_s: float = 0.0
     execution_s: float = Field(default=0.0, description="simulated robot time")
     wall_s: float = 0.0
+    robot_idle_s: float = Field(
+        default=0.0,
+        description="wall time the robot stood waiting between the world's creation and "
+        "its last action: the gaps between executions (docs/decisions/0027-honest-time.md)",
+    )
 
     @property
     def planning_s(self) -> float:

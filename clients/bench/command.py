@@ -86,6 +86,10 @@ def run_parser() -> argparse.ArgumentParser:
         "best in an --out of its own",
     )
     ap.add_argument(
+        "--realtime", action="store_true",
+        help="execute at the robot's own speed (honest wall and idle times)",
+    )
+    ap.add_argument(
         "--time-limit",
         type=float,
         default=PAPER_TIME_LIMIT_S,
@@ -142,7 +146,11 @@ def _run(argv: list[str]) -> int:
             if not names:
                 raise ValueError("instances: no scenario left after the filter")
         overrides = Overrides(
-            args.move_prob, args.grasp_fail_prob, args.perception_noise, args.grasps_from_above
+            args.move_prob,
+            args.grasp_fail_prob,
+            args.perception_noise,
+            args.grasps_from_above,
+            args.realtime,
         )
         trials = expand(
             names,

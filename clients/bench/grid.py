@@ -64,6 +64,9 @@ class Overrides:
     # Not a perturbation but kept with them: when grasps beyond the paper's are used
     # (RunRequest.grasps_from_above; None keeps the request's default).
     grasps_from_above: GraspsFromAbove | None = None
+    # Execution paced at the robot's speed (RunRequest.realtime): the same decisions,
+    # honest wall and idle times.
+    realtime: bool = False
 
     def __post_init__(self) -> None:
         for name in ("move_prob", "grasp_fail_prob"):
@@ -102,6 +105,7 @@ class Trial:
             self.overrides.grasp_fail_prob,
             self.overrides.perception_noise,
             self.overrides.grasps_from_above,
+            self.overrides.realtime,
         )
 
     def request(self) -> RunRequest:
@@ -116,6 +120,7 @@ class Trial:
             move_prob=self.overrides.move_prob,
             grasp_fail_prob=self.overrides.grasp_fail_prob,
             perception_noise=self.overrides.perception_noise,
+            realtime=self.overrides.realtime,
             **(
                 {"grasps_from_above": self.overrides.grasps_from_above}
                 if self.overrides.grasps_from_above is not None
@@ -137,6 +142,7 @@ def trial_key(
     grasp_fail_prob: float | None,
     perception_noise: float | None,
     grasps_from_above: str | None = None,
+    realtime: bool = False,
 ) -> str:
     def f(v: float | None) -> str:
         return "-" if v is None else repr(float(v))
@@ -145,7 +151,8 @@ def trial_key(
     parts += [f(move_prob), f(grasp_fail_prob), f(perception_noise)]
     # Appended only when set, so the keys of earlier trials stay as they were.
     above = [] if grasps_from_above is None else [f"grasps_from_above={grasps_from_above}"]
-    return "|".join(parts + above)
+    paced = ["realtime"] if realtime else []
+    return "|".join(parts + above + paced)
 
 
 def natural_key(name: str) -> list[object]:

@@ -39,6 +39,7 @@ class Grid(BaseModel):
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
     grasps_from_above: Literal["never", "last_resort", "always"] | None = None
+    realtime: bool = False
     time_limit: float = PAPER_TIME_LIMIT_S
 
 
@@ -74,7 +75,7 @@ def set_trials(result_set: ResultSet) -> list[Trial]:
     out: dict[str, Trial] = {}
     for g in result_set.grids:
         overrides = Overrides(
-            g.move_prob, g.grasp_fail_prob, g.perception_noise, g.grasps_from_above
+            g.move_prob, g.grasp_fail_prob, g.perception_noise, g.grasps_from_above, g.realtime
         )
         for t in expand(
             expand_scenarios(g.scenarios),

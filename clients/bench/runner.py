@@ -42,6 +42,7 @@ class TrialRecord(BaseModel):
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
     grasps_from_above: str | None = None  # the override, if any (Overrides)
+    realtime: bool = False  # execution paced at the robot's speed (Overrides)
     time_limit_s: float
     status: str
     message: str = ""
@@ -60,6 +61,7 @@ class TrialRecord(BaseModel):
     planning_s: float = 0.0
     total_s: float = 0.0  # planning + execution: the paper's "total time"
     wall_s: float = 0.0  # the run's wall time inside the executive
+    robot_idle_s: float = 0.0  # the robot waiting between actions (Timing.robot_idle_s)
     bench_s: float = 0.0  # submit to final event, as the bench saw it
     unavailable_events: int = 0  # the run waited for a missing service this many times
     run_id: str = ""
@@ -78,6 +80,7 @@ class TrialRecord(BaseModel):
             self.grasp_fail_prob,
             self.perception_noise,
             self.grasps_from_above,
+            self.realtime,
         )
 
     @property
@@ -110,6 +113,7 @@ def record_for(
         grasp_fail_prob=trial.overrides.grasp_fail_prob,
         perception_noise=trial.overrides.perception_noise,
         grasps_from_above=trial.overrides.grasps_from_above,
+        realtime=trial.overrides.realtime,
         time_limit_s=trial.time_limit_s,
         status=result.status,
         message=result.message,
@@ -128,6 +132,7 @@ def record_for(
         planning_s=planning,
         total_s=planning + t.execution_s,
         wall_s=t.wall_s,
+        robot_idle_s=t.robot_idle_s,
         bench_s=bench_s,
         unavailable_events=unavailable_events,
         run_id=result.run_id,

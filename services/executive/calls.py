@@ -15,6 +15,8 @@ from proto.messages import (
     CheckReply,
     CheckRequest,
     EventKind,
+    ExecuteReply,
+    ExecuteRequest,
     MotionReply,
     MotionRequest,
     RunRef,
@@ -39,6 +41,18 @@ class Calls(RunState):
             yield
         finally:
             setattr(self.timing, field, getattr(self.timing, field) + time.perf_counter() - t)
+
+    def _execute_call(self, req: ExecuteRequest) -> ExecuteReply:
+        """The simulator's execute, its wait counted: the robot stood idle from when it
+        last stopped until this call began (docs/decisions/0027-honest-time.md)."""
+        t = time.perf_counter()
+        self.timing.robot_idle_s += max(0.0, t - self._robot_free_at)
+        try:
+            reply = self.w.execute(req)
+        finally:
+            self._robot_free_at = time.perf_counter()
+        self.timing.execution_s += reply.duration_s
+        return reply
 
     def _seed(self, salt: int = 0) -> int:
         return (

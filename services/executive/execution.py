@@ -49,9 +49,8 @@ class Execution(Recovery):
             engage=m.engage,
             retreat=m.retreat,
         )
-        reply = self.w.execute(req)
+        reply = self._execute_call(req)
         duration += reply.duration_s
-        self.timing.execution_s += reply.duration_s
         self.actions.append(str(g.action))
         self.emit(
             "execution",
@@ -93,8 +92,7 @@ class Execution(Recovery):
             retreat=EMPTY_TRAJECTORY,
             final=False,
         )
-        reply = self.w.execute(carry)
-        self.timing.execution_s += reply.duration_s
+        reply = self._execute_call(carry)
         seen = self._observe()
         if seen.held is None or seen.held.object_id != g.object_id:
             return None

@@ -31,13 +31,19 @@ class Run(Execution):
         status, message = "failed", ""
         try:
             self.w.create(
-                CreateWorld(run_id=self.run_id, scene=self.scene, seed=self.settings.seed)
+                CreateWorld(
+                    run_id=self.run_id,
+                    scene=self.scene,
+                    seed=self.settings.seed,
+                    realtime=self.settings.realtime,
+                )
             )
         except Exception:
             # A create that timed out may still finish: the simulator then drops it.
             with contextlib.suppress(Exception):
                 self.w.destroy(RunRef(run_id=self.run_id))
             raise
+        self._robot_free_at = time.perf_counter()
         try:
             self.emit(
                 "run_started",

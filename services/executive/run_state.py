@@ -44,6 +44,9 @@ class RunState:
         self.grasp_failures = 0
         self.mismatches = 0
         self._t0 = 0.0
+        # When the robot last finished moving (or the world was created): the start of
+        # its current wait, for Timing.robot_idle_s.
+        self._robot_free_at = 0.0
         self._fruitless = 0
         self.from_above = settings.grasps_from_above == "always"
 

@@ -44,6 +44,7 @@ def settings_for(start: StartRun) -> RunSettings:
         time_limit_s=r.time_limit_s,
         wall_limit_s=r.wall_limit_s(),
         grasps_from_above=r.grasps_from_above,
+        realtime=r.realtime,
     )
 
 

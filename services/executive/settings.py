@@ -56,6 +56,7 @@ class RunSettings:
     motion_attempts: int = 3
     tolerance: float = DEFAULT_POSITION_TOLERANCE
     velocity_scale: float = 1.0
+    realtime: bool = False  # RunRequest.realtime: the simulator paces execution
     # Failures that teach the planner nothing new are retried with a fresh seed this
     # many times in a row before the run gives up.
     max_fruitless_failures: int = 3

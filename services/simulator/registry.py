@@ -85,7 +85,9 @@ class Simulator:
             self._building.add(request.run_id)
             self._tombstones.pop(request.run_id, None)
         try:
-            world = SimWorld(scene, seed=request.seed, physics=self.physics)
+            world = SimWorld(
+                scene, seed=request.seed, physics=self.physics, realtime=request.realtime
+            )
         finally:
             with self._lock:
                 self._building.discard(request.run_id)

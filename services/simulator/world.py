@@ -4,7 +4,8 @@ executes the actions sent to it.
 Each `SimWorld` owns its own PyBullet DIRECT physics client, so worlds are
 independent and many live in one process. Time advances only by fixed physics steps,
 never by the wall clock, so the same scene and the same commands give the same
-observations.
+observations. A world made `realtime` only waits between steps of an action, so that
+the action takes as long on the wall clock as on the robot's.
 
 The parts live beside it: the bodies of a scene in `bodies`, the hand in `gripper`,
 what the world shows (observations, noise) in `perception`.
@@ -13,6 +14,7 @@ what the world shows (observations, noise) in `perception`.
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 
 import numpy as np
@@ -39,15 +41,26 @@ from services.simulator.trajectory import (
     check_trajectory,
 )
 
+# A paced world sleeps only once it is this far ahead of the wall clock, so a sleep
+# is never shorter than the scheduler can keep.
+PACE_SLACK_S = 0.005
+
 
 class SimWorld(Perception):
     """One scene in physics: static surfaces, dynamic objects, the robot on its base."""
 
     def __init__(
-        self, scene: Scene, seed: int = 0, physics: PhysicsParams = DEFAULT_PHYSICS
+        self,
+        scene: Scene,
+        seed: int = 0,
+        physics: PhysicsParams = DEFAULT_PHYSICS,
+        realtime: bool = False,
     ) -> None:
         self.scene = scene
         self.physics = physics
+        self.realtime = realtime
+        # While an action runs in real time: the wall clock and step count it began at.
+        self._pace: tuple[float, int] | None = None
         self.robot_facts: RobotFacts = robot_facts(scene.robot.name)
         self.perturber = Perturber(scene.perturbation, seed)
         self._steps = 0
@@ -117,6 +130,11 @@ class SimWorld(Perception):
         self._steps += 1
         if self._steps % self._roll_check_every == 0:
             self._update_rolling()
+        if self._pace is not None:
+            began, first = self._pace
+            ahead = began + (self._steps - first) * self.physics.dt - time.monotonic()
+            if ahead > PACE_SLACK_S:
+                time.sleep(ahead)
 
     def _update_rolling(self) -> None:
         ph = self.physics
@@ -180,6 +198,14 @@ class SimWorld(Perception):
         at the end, for the world to come to rest, is not counted."""
         if request.object_id not in self._objects:
             raise ValueError(f"object_id: unknown object {request.object_id!r}")
+        if self.realtime:
+            self._pace = (time.monotonic(), self._steps)
+        try:
+            return self._execute(request)
+        finally:
+            self._pace = None
+
+    def _execute(self, request: ExecuteRequest) -> ExecuteReply:
         start: Sequence[float] = self.q()
         checked = []
         for name in ("approach", "engage", "retreat"):

@@ -59,3 +59,20 @@ def test_solve_bad_scenario_is_a_clear_error() -> None:
     )
     assert proc.returncode == 2
     assert "scenario" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_realtime_takes_the_same_decisions_and_the_robots_time() -> None:
+    """`--realtime` paces execution only: the same seeded run takes the same actions,
+    its wall time covers its robot time, and both record the robot's idle time."""
+    runs = {}
+    for pace in ([], ["--realtime"]):
+        code, out = _solve("clutter_table/15/problem_1", "--horizon", "2", "--seed", "3", *pace)
+        assert code == 0 and out["status"] == "succeeded", out
+        runs[bool(pace)] = out
+    assert runs[True]["actions"] == runs[False]["actions"]
+    paced = runs[True]["timing"]
+    assert isinstance(paced, dict)
+    assert paced["wall_s"] >= paced["execution_s"] + paced["robot_idle_s"]
+    for out in runs.values():
+        timing = out["timing"]
+        assert isinstance(timing, dict) and 0 < timing["robot_idle_s"] < timing["wall_s"]

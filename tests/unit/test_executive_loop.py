@@ -806,3 +806,24 @@ def test_the_time_bound_is_on_planning_and_a_wall_bound_ends_any_run() -> None:
     assert result.status == "failed" and "wall time limit" in result.message
     # Both bounds wide: the same world succeeds.
     assert _run(_SlowWorld(), horizon=4)[0].status == "succeeded"
+
+
+class SlowToCheck(ScriptedWorld):
+    """Every horizon check takes 50 ms of wall time; executing is instant."""
+
+    def check(self, req: CheckRequest) -> CheckReply:
+        time.sleep(0.05)
+        return super().check(req)
+
+
+def test_robot_idle_time_is_the_wait_between_executions() -> None:
+    """The robot waits for every check before the action it precedes: the idle time
+    covers those checks and never exceeds the wall time up to the last action."""
+    world = SlowToCheck()
+    result, _ = _run(world)
+    checks = len(world.check_requests)
+    assert result.status == "succeeded" and checks >= len(result.actions) >= 3
+    t = result.timing
+    assert t.robot_idle_s >= 0.05 * checks
+    assert t.robot_idle_s <= t.wall_s
+    assert t.reasoning_s <= t.robot_idle_s

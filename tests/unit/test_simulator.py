@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -444,6 +445,25 @@ def test_same_scene_and_commands_give_the_same_observations(sim: Simulator) -> N
         if np.linalg.norm(np.subtract(p.xyz, scene.object(k).pose.xyz)) > 5e-3
     ]
     assert moved, "the sweep should disturb some object (else the test proves little)"
+
+
+def test_a_realtime_world_takes_the_robots_time_and_the_same_steps(sim: Simulator) -> None:
+    """Pacing changes the wall clock only: a realtime world's action lasts at least its
+    robot time, and it ends in the same state as an unpaced world's."""
+    scene = load_scene("clutter_table/15/problem_0")
+    low = np.array([0.0, 0.22, 0.0, -2.54, 0.0, 3.28, 0.785])
+    sweep = smooth([HOME, low, low + [0.5, 0, 0, 0, 0, 0, 0]], speed=1.5)
+    sim.create(CreateWorld(run_id="fast", scene=scene))
+    sim.create(CreateWorld(run_id="paced", scene=scene, realtime=True))
+    walls = {}
+    for run in ("fast", "paced"):
+        t = time.monotonic()
+        reply = sim.execute(request(run, "close", approach=sweep, object_id="object_0"))
+        walls[run] = (time.monotonic() - t, reply.duration_s)
+    wall, robot = walls["paced"]
+    assert robot > 1.0 and wall >= robot
+    assert walls["fast"][1] == robot
+    assert sim.observe(RunRef(run_id="fast")) == sim.observe(RunRef(run_id="paced"))
 
 
 def test_perturb_move_teleports_an_object_at_rest(sim: Simulator) -> None:
