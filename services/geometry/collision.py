@@ -10,7 +10,7 @@ the narrow phase. Self-collision pairs use the robot's real geometry, no margin.
 
 from __future__ import annotations
 
-from collections.abc import Collection
+from collections.abc import Collection, Iterable
 
 import coal
 import numpy as np
@@ -228,6 +228,16 @@ class CollisionWorld:
             placement = self._base_inv * pose_to_se3(pose)
             self._gmodel.geometryObjects[gid].placement = placement
             self._obstacle_centres[self._obstacle_index[object_id]] = placement.translation
+
+    def sync(self, objects: Iterable[MovableObject], held: HeldObject | None) -> None:
+        """Bring the world to `objects`' poses and `held`, moving only what differs: a
+        world kept and synced answers as a new one built from that state would, at a
+        fraction of the cost (docs/decisions/0028-collision-worlds-kept.md)."""
+        for o in objects:
+            if self._poses.get(o.id) != o.pose:
+                self.set_object_pose(o.id, o.pose)
+        if held != self._held:
+            self.set_held(held)
 
     def set_held(self, held: HeldObject | None) -> None:
         """Attach `held` to the tool (or release): a released object stays an obstacle at

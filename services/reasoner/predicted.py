@@ -34,6 +34,9 @@ class PredictedWorld:
             self._supports[s.id] = Support(s.id, s)
             for slot in s.slots:
                 self._supports[slot.id] = Support(slot.id, s, slot.pose)
+        # One collision world per object in the hand (None: empty), built once and synced
+        # on every later ask: building one is most of a check's cost in a big scene.
+        self._worlds: dict[str | None, CollisionWorld] = {}
 
     def object(self, object_id: str) -> MovableObject | None:
         return self._objects.get(object_id)
@@ -50,7 +53,16 @@ class PredictedWorld:
         return WorldState(scene=self.scene, q=[float(v) for v in self.q], held=held)
 
     def collision_world(self, held: HeldObject | None) -> CollisionWorld:
-        return CollisionWorld(self.robot, self.state(held))
+        """The world as predicted now, with `held` in the hand. The same object is
+        handed out again for the same held object, so a caller's world is valid only
+        until its next ask for that object (each binding asks afresh)."""
+        key = held.object_id if held is not None else None
+        world = self._worlds.get(key)
+        if world is None:
+            world = self._worlds[key] = CollisionWorld(self.robot, self.state(held))
+        else:
+            world.sync(self.scene.objects, held)
+        return world
 
     def apply_pick(self, post_q: FloatArray, held: HeldObject, lifted_pose: Pose) -> None:
         self.held = held

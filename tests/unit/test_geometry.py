@@ -326,6 +326,42 @@ def test_broad_phase_matches_pairwise_checks_on_the_clutter_scene(robot: RobotMo
     assert some_hit > 5
 
 
+def test_a_synced_world_answers_as_a_new_one(robot: RobotModel) -> None:
+    """A world kept and synced to a changed scene (objects moved, something taken into
+    the hand and let go) reports what a world built from that scene reports."""
+    scene = load_scene("clutter_table/15/problem_0")
+    kept = CollisionWorld(robot, state(scene, robot))
+    moved = scene.model_copy(deep=True)
+    for o in moved.objects[:8:2]:  # four cylinders shifted 2-3 cm, into their neighbours
+        x, y, z = o.pose.xyz
+        o.pose = Pose(xyz=(x + 0.02, y - 0.03, z), rpy=o.pose.rpy)
+    rng = np.random.default_rng(5)
+    solver = IkSolver(robot)
+    configs = [robot.random_q(rng) for _ in range(30)]
+    for obj in moved.objects[:6]:
+        for yaw in grasps.side_grasp_yaws(0.4, 6):
+            tool = pose_to_se3(obj.pose) * grasps.tool_in_object(CYL, yaw)
+            q = solver.solve(tool, robot.home, rng)
+            if q is not None:
+                configs.append(q)
+    held = HeldObject(
+        object_id=moved.objects[3].id,
+        grasp=se3_to_pose(grasps.grasp_of(grasps.tool_in_object(CYL, 0.0))),
+    )
+    before = [kept.collisions(q) for q in configs]
+    for hand in (held, None):
+        kept.sync(moved.objects, hand)
+        fresh = CollisionWorld(robot, state(moved, robot, hand))
+        assert kept.obstacle_ids == fresh.obstacle_ids and kept.held == hand
+        for q in configs:
+            assert kept.collisions(q) == fresh.collisions(q)
+            assert kept.is_valid(q) == fresh.is_valid(q)
+            tool = kept.tool_pose(q)
+            assert kept.tool_collisions(tool) == fresh.tool_collisions(tool)
+    after = [kept.collisions(q) for q in configs]
+    assert before != after, "the moves should change some answer (else this proves little)"
+
+
 def test_held_object_moves_with_the_hand(robot: RobotModel) -> None:
     scene = lone_scene()
     tool_in_obj = grasps.tool_in_object(CYL, math.pi)
