@@ -52,6 +52,13 @@ class MotionPlannerOptions:
     # are allowed within this (rad, per joint) of it, so the arm can move away.
     escape_radius: float = 0.15
 
+    # Every other search is also bounded by this many validity checks (a few seconds
+    # on a quiet 2-core machine), beside the request's timeout: a bound in checks ends
+    # at the same sample however busy the machine is, so a seeded request gets the
+    # same answer with planning running beside execution or on a loaded host; the
+    # timeout stays the backstop (docs/decisions/0029-work-ahead.md).
+    search_checks: int = 40_000
+
     # ------------------------------------------------------------------ a carry
 
     # A carried object is kept within this tilt (rad) of how it was picked, as one
@@ -142,6 +149,7 @@ class MotionPlannerOptions:
             "line_max_jump": self.line_max_jump,
             "sample_dt": self.sample_dt,
             "roomy_carry_checks": self.roomy_carry_checks,
+            "search_checks": self.search_checks,
             "roomy_carry_attempts": self.roomy_carry_attempts,
             "across_share": self.across_share,
             "line_stray_samples": self.line_stray_samples,

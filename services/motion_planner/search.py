@@ -56,7 +56,13 @@ class Search(ActionSegments):
             )
             if found.path is not None:
                 return found, roomy
-        return self._search(seg, cost, self.request.attempts, self.request.timeout_s), seg
+        return (
+            self._search(
+                seg, cost, self.request.attempts, self.request.timeout_s,
+                check_budget=opts.search_checks,
+            ),
+            seg,
+        )
 
     def _search(
         self,

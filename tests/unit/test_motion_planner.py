@@ -431,6 +431,8 @@ def test_bad_planner_options_name_the_field() -> None:
         MotionPlannerOptions(resolution=2.0)
     with pytest.raises(ValueError, match="line_refinements"):
         MotionPlannerOptions(line_refinements=())
+    with pytest.raises(ValueError, match="search_checks"):
+        MotionPlannerOptions(search_checks=0)
 
 
 # ------------------------------------------------------- over the clutter
