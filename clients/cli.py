@@ -145,6 +145,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
                 perception_noise=args.perception_noise,
                 grasps_from_above=args.grasps_from_above,
                 realtime=args.realtime,
+                speculate=args.speculate,
             )
             result, processes = solve(
                 req, as_json=args.json, events_file=args.events, secure=not args.plain_bus
@@ -235,6 +236,10 @@ def main(argv: list[str] | None = None) -> int:
     s.add_argument(
         "--realtime", action="store_true",
         help="execute at the robot's own speed, so wall time is what a real cell would see",
+    )
+    s.add_argument(
+        "--speculate", action="store_true",
+        help="check the next window and plan its motion while the robot moves",
     )
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")

@@ -290,6 +290,11 @@ class RunRequest(Message):
         description="execute at the robot's own speed, so that wall time is what a real "
         "cell would see; the decisions are the same either way",
     )
+    speculate: StrictBool = Field(
+        default=False,
+        description="while the robot moves, check the next window and plan its first "
+        "motion on the predicted state; used when the observation matches it",
+    )
     grasps_from_above: GraspsFromAbove = Field(
         default="last_resort",
         description=GRASPS_FROM_ABOVE_DOC + ": never, as a last resort (when the paper's "
@@ -327,6 +332,9 @@ class Timing(Message):
         description="wall time the robot stood waiting between the world's creation and "
         "its last action: the gaps between executions (docs/decisions/0027-honest-time.md)",
     )
+    discarded_s: float = Field(
+        default=0.0, description="planning done ahead and thrown away (not in planning)"
+    )
 
     @property
     def planning_s(self) -> float:
@@ -350,6 +358,9 @@ class RunResult(Message):
     mismatches: int = 0
     # Whether grasps from above were in use when the run ended (RunRequest).
     grasps_from_above: bool = False
+    # Work ahead (RunRequest.speculate): look-aheads used, and thrown away.
+    ahead_taken: int = 0
+    ahead_dropped: int = 0
     timing: Timing = Timing()
 
 

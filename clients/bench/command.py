@@ -90,6 +90,10 @@ def run_parser() -> argparse.ArgumentParser:
         help="execute at the robot's own speed (honest wall and idle times)",
     )
     ap.add_argument(
+        "--speculate", action="store_true",
+        help="check the next window and plan its motion while the robot moves",
+    )
+    ap.add_argument(
         "--time-limit",
         type=float,
         default=PAPER_TIME_LIMIT_S,
@@ -151,6 +155,7 @@ def _run(argv: list[str]) -> int:
             args.perception_noise,
             args.grasps_from_above,
             args.realtime,
+            args.speculate,
         )
         trials = expand(
             names,

@@ -67,6 +67,8 @@ class Overrides:
     # Execution paced at the robot's speed (RunRequest.realtime): the same decisions,
     # honest wall and idle times.
     realtime: bool = False
+    # The next window worked out while the robot moves (RunRequest.speculate).
+    speculate: bool = False
 
     def __post_init__(self) -> None:
         for name in ("move_prob", "grasp_fail_prob"):
@@ -106,6 +108,7 @@ class Trial:
             self.overrides.perception_noise,
             self.overrides.grasps_from_above,
             self.overrides.realtime,
+            self.overrides.speculate,
         )
 
     def request(self) -> RunRequest:
@@ -121,6 +124,7 @@ class Trial:
             grasp_fail_prob=self.overrides.grasp_fail_prob,
             perception_noise=self.overrides.perception_noise,
             realtime=self.overrides.realtime,
+            speculate=self.overrides.speculate,
             **(
                 {"grasps_from_above": self.overrides.grasps_from_above}
                 if self.overrides.grasps_from_above is not None
@@ -143,6 +147,7 @@ def trial_key(
     perception_noise: float | None,
     grasps_from_above: str | None = None,
     realtime: bool = False,
+    speculate: bool = False,
 ) -> str:
     def f(v: float | None) -> str:
         return "-" if v is None else repr(float(v))
@@ -152,7 +157,8 @@ def trial_key(
     # Appended only when set, so the keys of earlier trials stay as they were.
     above = [] if grasps_from_above is None else [f"grasps_from_above={grasps_from_above}"]
     paced = ["realtime"] if realtime else []
-    return "|".join(parts + above + paced)
+    ahead = ["speculate"] if speculate else []
+    return "|".join(parts + above + paced + ahead)
 
 
 def natural_key(name: str) -> list[object]:

@@ -40,6 +40,7 @@ class Grid(BaseModel):
     perception_noise: float | None = None
     grasps_from_above: Literal["never", "last_resort", "always"] | None = None
     realtime: bool = False
+    speculate: bool = False
     time_limit: float = PAPER_TIME_LIMIT_S
 
 
@@ -75,7 +76,8 @@ def set_trials(result_set: ResultSet) -> list[Trial]:
     out: dict[str, Trial] = {}
     for g in result_set.grids:
         overrides = Overrides(
-            g.move_prob, g.grasp_fail_prob, g.perception_noise, g.grasps_from_above, g.realtime
+            g.move_prob, g.grasp_fail_prob, g.perception_noise, g.grasps_from_above,
+            g.realtime, g.speculate,
         )
         for t in expand(
             expand_scenarios(g.scenarios),

@@ -43,6 +43,7 @@ class TrialRecord(BaseModel):
     perception_noise: float | None = None
     grasps_from_above: str | None = None  # the override, if any (Overrides)
     realtime: bool = False  # execution paced at the robot's speed (Overrides)
+    speculate: bool = False  # the next window worked out while the robot moves (Overrides)
     time_limit_s: float
     status: str
     message: str = ""
@@ -62,6 +63,9 @@ class TrialRecord(BaseModel):
     total_s: float = 0.0  # planning + execution: the paper's "total time"
     wall_s: float = 0.0  # the run's wall time inside the executive
     robot_idle_s: float = 0.0  # the robot waiting between actions (Timing.robot_idle_s)
+    discarded_s: float = 0.0  # planning done ahead and thrown away (Timing.discarded_s)
+    ahead_taken: int = 0  # look-aheads used (RunResult.ahead_taken)
+    ahead_dropped: int = 0
     bench_s: float = 0.0  # submit to final event, as the bench saw it
     unavailable_events: int = 0  # the run waited for a missing service this many times
     run_id: str = ""
@@ -81,6 +85,7 @@ class TrialRecord(BaseModel):
             self.perception_noise,
             self.grasps_from_above,
             self.realtime,
+            self.speculate,
         )
 
     @property
@@ -114,6 +119,7 @@ def record_for(
         perception_noise=trial.overrides.perception_noise,
         grasps_from_above=trial.overrides.grasps_from_above,
         realtime=trial.overrides.realtime,
+        speculate=trial.overrides.speculate,
         time_limit_s=trial.time_limit_s,
         status=result.status,
         message=result.message,
@@ -133,6 +139,9 @@ def record_for(
         total_s=planning + t.execution_s,
         wall_s=t.wall_s,
         robot_idle_s=t.robot_idle_s,
+        discarded_s=t.discarded_s,
+        ahead_taken=result.ahead_taken,
+        ahead_dropped=result.ahead_dropped,
         bench_s=bench_s,
         unavailable_events=unavailable_events,
         run_id=result.run_id,

@@ -23,6 +23,7 @@ from proto.messages import (
     WorldState,
 )
 from services.executive.run_state import RunState
+from services.executive.speculation import AheadWork
 from services.executive.state import observed_world
 
 
@@ -54,26 +55,50 @@ class Calls(RunState):
         self.timing.execution_s += reply.duration_s
         return reply
 
-    def _seed(self, salt: int = 0) -> int:
+    def _seed(self, salt: int = 0, iteration: int | None = None) -> int:
+        """The seed of this iteration's samplers (or of `iteration`'s, for work ahead)."""
+        it = self.iteration if iteration is None else iteration
         return (
-            self.settings.seed * 1_000_003 + self.iteration * 7919 + self._resets * 104_729 + salt
+            self.settings.seed * 1_000_003 + it * 7919 + self._resets * 104_729 + salt
         ) % (2**31)
 
     def _observe(self) -> WorldState:
         return observed_world(self.scene, self.w.observe(RunRef(run_id=self.run_id)))
 
-    def _check(self, world: WorldState, window: list[Action], start: int) -> CheckReply:
-        hints = [self.cache[str(a)] for a in window if str(a) in self.cache]
-        req = CheckRequest(
+    def _check_request(
+        self,
+        world: WorldState,
+        window: list[Action],
+        iteration: int | None = None,
+        spent: str | None = None,
+    ) -> CheckRequest:
+        """The check of `window` on `world`, with the cached bindings as hints (less the
+        binding `spent`, which the action about to run uses up)."""
+        hints = [self.cache[str(a)] for a in window if str(a) in self.cache and str(a) != spent]
+        return CheckRequest(
             state=world,
             actions=window,
             hints=hints,
-            seed=self._seed(),
+            seed=self._seed(iteration=iteration),
             protected=sorted(self.protected),
             grasps_from_above=self.from_above,
         )
-        with self._timed("reasoning_s"):
-            reply = self.w.check(req)
+
+    def _check(
+        self,
+        world: WorldState,
+        window: list[Action],
+        start: int,
+        ahead: AheadWork | None = None,
+    ) -> CheckReply:
+        """Check `window`, or take the reply worked out ahead (`ahead`)."""
+        if ahead is None:
+            req = self._check_request(world, window)
+            with self._timed("reasoning_s"):
+                reply = self.w.check(req)
+        else:
+            reply = ahead.check
+            self.timing.reasoning_s += ahead.check_s
         for g in reply.geometry:
             self.cache[str(g.action)] = g
         self.emit(
@@ -90,20 +115,33 @@ class Calls(RunState):
             failure=reply.failure.model_dump() if reply.failure else None,
             cache_hits=reply.cache_hits,
             ik_calls=reply.ik_calls,
+            ahead=ahead is not None,
         )
         return reply
 
-    def _motion(self, world: WorldState, g: ActionGeometry) -> MotionReply:
-        req = MotionRequest(
+    def _motion_request(
+        self, world: WorldState, g: ActionGeometry, iteration: int | None = None
+    ) -> MotionRequest:
+        return MotionRequest(
             state=world,
             geometry=g,
             timeout_s=self.settings.motion_timeout_s,
             attempts=self.settings.motion_attempts,
-            seed=self._seed(1),
+            seed=self._seed(1, iteration),
             velocity_scale=self.settings.velocity_scale,
         )
-        with self._timed("motion_planning_s"):
-            reply = self.w.motion(req)
+
+    def _motion(
+        self, world: WorldState, g: ActionGeometry, ahead: AheadWork | None = None
+    ) -> MotionReply:
+        """Plan the motion of `g`, or take the one planned ahead (`ahead`)."""
+        if ahead is None or ahead.motion is None:
+            req = self._motion_request(world, g)
+            with self._timed("motion_planning_s"):
+                reply = self.w.motion(req)
+        else:
+            reply = ahead.motion
+            self.timing.motion_planning_s += ahead.motion_s
         durations = [s.duration for s in (reply.approach, reply.engage, reply.retreat) if s]
         self.emit(
             "motion_plan",
@@ -112,5 +150,6 @@ class Calls(RunState):
             status=reply.status,
             duration_s=sum(durations),
             failure=reply.failure.model_dump() if reply.failure else None,
+            ahead=ahead is not None,
         )
         return reply

@@ -12,13 +12,25 @@ from __future__ import annotations
 import contextlib
 import time
 
-from proto.messages import Action, CreateWorld, MotionReply, RunRef, RunResult
+from proto.messages import (
+    Action,
+    ActionGeometry,
+    CreateWorld,
+    MotionReply,
+    RunRef,
+    RunResult,
+    WorldState,
+)
 from services.executive.execution import Execution
 from services.executive.recovery import _unsupported as _unsupported
 from services.executive.settings import EventSink, RunFailed, RunSettings, Workers
+from services.executive.speculation import Ahead, AheadWork
 from services.executive.state import goal_reached, predicted_world
 
 __all__ = ["EventSink", "Run", "RunFailed", "RunSettings", "Workers"]
+
+# How long the end of a run waits for a dropped look-ahead still running, to count it.
+DROPPED_WAIT_S = 1.0
 
 
 class Run(Execution):
@@ -70,6 +82,9 @@ class Run(Execution):
             with contextlib.suppress(Exception):
                 self.w.destroy(RunRef(run_id=self.run_id))
         self.timing.wall_s = time.perf_counter() - self._t0
+        # Work thrown away is reported beside the planning time, not in it; a look-ahead
+        # still running at the end (the run failed) is not waited for long.
+        self.timing.discarded_s = sum(a.spent_s(DROPPED_WAIT_S) for a in self._dropped)
         result = RunResult(
             run_id=self.run_id,
             status=status,
@@ -81,6 +96,8 @@ class Run(Execution):
             grasp_failures=self.grasp_failures,
             mismatches=self.mismatches,
             grasps_from_above=self.from_above,
+            ahead_taken=self.ahead_taken,
+            ahead_dropped=self.ahead_dropped,
             timing=self.timing,
         )
         self.emit("run_finished", f"{status}: {message}", result=result.model_dump())
@@ -91,6 +108,7 @@ class Run(Execution):
         world = self._observe()
         plan: list[Action] | None = None
         i = 0
+        ahead: Ahead | None = None  # the work done ahead for this iteration, if any
         while not goal_reached(world):
             self._check_budget()
             self.iteration += 1
@@ -101,22 +119,27 @@ class Run(Execution):
             window = plan[i:] if h is None else plan[i : i + h]
             if not window:
                 raise RunFailed("plan exhausted but the goal is not reached")
-            checked = self._check(world, window, i)
+            work = self._take(ahead, i, window)
+            ahead = None
+            checked = self._check(world, window, i, work)
             if checked.failure is not None:
                 self._check_failed(world, checked)
                 plan = None
                 continue
             g = checked.geometry[0]
-            motion = self._motion(world, g)
+            motion = self._motion(world, g, work)
             if motion.status != "ok":
                 assert motion.failure is not None
                 self._motion_failed(motion.failure, world)
                 plan = None
                 continue
             before = world
-            world, g = self._execute(world, g, motion)
-            if self._compare(predicted_world(before, g), world):
+            ahead = self._work_ahead(world, g, plan, i + 1)
+            world, done = self._execute(world, g, motion)
+            if self._compare(predicted_world(before, done), world):
                 # Algorithm 1, lines 4-7: adopt the perceived state, forget, re-plan.
+                self._drop(ahead)
+                ahead = None
                 self._forget(keep_cache=True)
                 self.replans += 1
                 plan = None
@@ -127,7 +150,43 @@ class Run(Execution):
                     added=[],
                 )
                 continue
+            if done is not g:  # bound again on the way: not the state worked ahead on
+                self._drop(ahead)
+                ahead = None
             i += 1
+        self._drop(ahead)
+
+    def _work_ahead(
+        self, world: WorldState, g: ActionGeometry, plan: list[Action], nxt: int
+    ) -> Ahead | None:
+        """Start checking the window after `g` (and planning its first motion) on the
+        state `g` is predicted to leave, the next iteration's seeds and hints fixed now."""
+        h = self.settings.horizon
+        window = plan[nxt:] if h is None else plan[nxt : nxt + h]
+        if not self.settings.speculate or not window:
+            return None
+        predicted = predicted_world(world, g)
+        following = self.iteration + 1
+        check = self._check_request(predicted, window, following, spent=str(g.action))
+        return Ahead(
+            self.w, nxt, window, check,
+            lambda first: self._motion_request(predicted, first, following),
+        )
+
+    def _take(self, ahead: Ahead | None, start: int, window: list[Action]) -> AheadWork | None:
+        if ahead is None:
+            return None
+        if not ahead.matches(start, window):  # cannot happen while the plan is kept
+            self._drop(ahead)
+            return None
+        self.ahead_taken += 1
+        return ahead.result()
+
+    def _drop(self, ahead: Ahead | None) -> None:
+        """Throw a look-ahead away (its time is counted at the run's end)."""
+        if ahead is not None:
+            self.ahead_dropped += 1
+            self._dropped.append(ahead)
 
     def _baseline(self) -> None:
         """Whole plan's geometry and motions first, then execution; restart on change."""

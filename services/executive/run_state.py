@@ -11,6 +11,7 @@ from proto.messages import ActionGeometry, Timing
 from proto.scene import Scene
 from services.executive.knowledge import Knowledge
 from services.executive.settings import EventSink, RunFailed, RunSettings, Workers
+from services.executive.speculation import Ahead
 
 
 class RunState:
@@ -43,6 +44,10 @@ class RunState:
         self.perturbations = 0
         self.grasp_failures = 0
         self.mismatches = 0
+        # Work ahead (RunSettings.speculate): look-aheads taken and dropped.
+        self.ahead_taken = 0
+        self.ahead_dropped = 0
+        self._dropped: list[Ahead] = []
         self._t0 = 0.0
         # When the robot last finished moving (or the world was created): the start of
         # its current wait, for Timing.robot_idle_s.

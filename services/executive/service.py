@@ -45,6 +45,7 @@ def settings_for(start: StartRun) -> RunSettings:
         wall_limit_s=r.wall_limit_s(),
         grasps_from_above=r.grasps_from_above,
         realtime=r.realtime,
+        speculate=r.speculate,
     )
 
 

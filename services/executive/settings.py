@@ -57,6 +57,9 @@ class RunSettings:
     tolerance: float = DEFAULT_POSITION_TOLERANCE
     velocity_scale: float = 1.0
     realtime: bool = False  # RunRequest.realtime: the simulator paces execution
+    # RunRequest.speculate: the next window checked, and its first motion planned,
+    # while the robot moves (docs/decisions/0029-work-ahead.md).
+    speculate: bool = False
     # Failures that teach the planner nothing new are retried with a fresh seed this
     # many times in a row before the run gives up.
     max_fruitless_failures: int = 3

@@ -52,12 +52,13 @@ class MotionPlannerOptions:
     # are allowed within this (rad, per joint) of it, so the arm can move away.
     escape_radius: float = 0.15
 
-    # Every other search is also bounded by this many validity checks (a few seconds
-    # on a quiet 2-core machine), beside the request's timeout: a bound in checks ends
-    # at the same sample however busy the machine is, so a seeded request gets the
-    # same answer with planning running beside execution or on a loaded host; the
-    # timeout stays the backstop (docs/decisions/0029-work-ahead.md).
-    search_checks: int = 40_000
+    # Every other search is also bounded by this many validity checks, beside the
+    # request's timeout (the paper's 10 s): about the checks a quiet 2-core machine
+    # makes in that time on Clutter 40. A bound in checks ends at the same sample
+    # however busy the machine is, so a seeded request gets the same answer with
+    # planning running beside execution; the timeout binds first only on a machine
+    # more than about twice as slow (docs/decisions/0029-work-ahead.md).
+    search_checks: int = 120_000
 
     # ------------------------------------------------------------------ a carry
 

@@ -61,15 +61,22 @@ def test_solve_bad_scenario_is_a_clear_error() -> None:
     assert "scenario" in proc.stderr and "Traceback" not in proc.stderr
 
 
-def test_realtime_takes_the_same_decisions_and_the_robots_time() -> None:
-    """`--realtime` paces execution only: the same seeded run takes the same actions,
-    its wall time covers its robot time, and both record the robot's idle time."""
+@pytest.mark.parametrize("ahead", [[], ["--speculate"]], ids=["in_turn", "work_ahead"])
+def test_realtime_takes_the_same_decisions_and_the_robots_time(ahead: list[str]) -> None:
+    """`--realtime` paces execution only: the same seeded run (with or without the next
+    window worked out while the robot moves) takes the same actions, its wall time
+    covers its robot time, and both record the robot's idle time."""
     runs = {}
     for pace in ([], ["--realtime"]):
-        code, out = _solve("clutter_table/15/problem_1", "--horizon", "2", "--seed", "3", *pace)
+        code, out = _solve(
+            "clutter_table/15/problem_1", "--horizon", "2", "--seed", "3", *ahead, *pace
+        )
         assert code == 0 and out["status"] == "succeeded", out
         runs[bool(pace)] = out
     assert runs[True]["actions"] == runs[False]["actions"]
+    for key in ("ahead_taken", "ahead_dropped"):
+        assert runs[True][key] == runs[False][key]
+    assert (runs[True]["ahead_taken"] > 0) == bool(ahead)
     paced = runs[True]["timing"]
     assert isinstance(paced, dict)
     assert paced["wall_s"] >= paced["execution_s"] + paced["robot_idle_s"]
