@@ -13,55 +13,21 @@ from pathlib import Path
 from pydantic import ValidationError
 
 from clients.local import LocalStack
+from clients.progress import progress_line
+from clients.remote import add_remote_commands
 from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
+from clients.run_flags import add_run_flags, run_request
 from clients.supervisor import Interrupted, stop_on_signals
 from proto.messages import (
-    GRASPS_FROM_ABOVE_CHOICES,
-    Horizon,
     RunEvent,
     RunRequest,
     RunResult,
     StartRun,
 )
-from proto.scene import Scene
 from services.common.bus import Client, ServiceError
 from services.common.bus_secrets import ensure_api_keys_file
 from services.common.config import open_session
-from services.common.scenarios import ScenarioError, load_scene, scene_for
-
-
-def parse_horizon(text: str) -> Horizon:
-    if text.lower() in ("inf", "infinity", "all"):
-        return "inf"
-    try:
-        h = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"horizon: {text!r} is not an integer or 'inf'") from None
-    if h < 1:
-        raise argparse.ArgumentTypeError("horizon: must be >= 1 or 'inf'")
-    return h
-
-
-def _progress_line(ev: RunEvent) -> str | None:
-    d = ev.data
-    if ev.kind == "horizon_check":
-        window = " ".join(d.get("window", []))
-        verdict = ev.message.split(": ", 1)[-1]
-        return f"[{ev.iteration:3d}] horizon @{d.get('start', 0) + 1}: {window}  -> {verdict}"
-    if ev.kind == "motion_plan" and d.get("failure"):
-        return f"[{ev.iteration:3d}] motion plan failed: {d['failure'].get('message', '')}"
-    if ev.kind in (
-        "execution",
-        "replan",
-        "mismatch",
-        "perturbation",
-        "service_unavailable",
-        "task_plan",
-        "run_started",
-        "run_finished",
-    ):
-        return f"[{ev.iteration:3d}] {ev.kind}: {ev.message}"
-    return None
+from services.common.scenarios import ScenarioError, scene_for
 
 
 def solve(
@@ -81,7 +47,7 @@ def solve(
         if events_file is not None:
             with events_file.open("a") as f:
                 f.write(ev.model_dump_json() + "\n")
-        line = _progress_line(ev)
+        line = progress_line(ev)
         if line:
             say(line)
 
@@ -119,34 +85,10 @@ def _summary(result: RunResult) -> str:
     )
 
 
-def _scenario_or_scene(scenario: str) -> tuple[str | None, Scene | None]:
-    """A scenario file is sent inline (as `scene`), anything else as a name: requests
-    take names only, so that a service never opens a file a caller chose."""
-    path = Path(scenario)
-    if path.suffix in (".yaml", ".yml") and path.is_file():
-        return None, load_scene(scenario)
-    return scenario, None
-
-
 def _cmd_solve(args: argparse.Namespace) -> int:
     try:
         with stop_on_signals():
-            name, scene = _scenario_or_scene(args.scenario)
-            req = RunRequest(
-                scenario=name,
-                scene=scene,
-                robot=args.robot,
-                horizon=args.horizon,
-                baseline=args.baseline,
-                seed=args.seed,
-                time_limit_s=args.time_limit,
-                move_prob=args.move_prob,
-                grasp_fail_prob=args.grasp_fail_prob,
-                perception_noise=args.perception_noise,
-                grasps_from_above=args.grasps_from_above,
-                realtime=args.realtime,
-                speculate=args.speculate,
-            )
+            req = run_request(args)
             result, processes = solve(
                 req, as_json=args.json, events_file=args.events, secure=not args.plain_bus
             )
@@ -219,28 +161,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="rhtamp", description=__doc__)
     sub = ap.add_subparsers(dest="cmd", required=True)
     s = sub.add_parser("solve", help="solve one scenario with every service in its own process")
-    s.add_argument("scenario", help="a scenario file or name, e.g. clutter_table/15/problem_0")
-    s.add_argument("--robot", choices=["panda", "ur5", "husky_ur5"])
-    s.add_argument("--horizon", type=parse_horizon, default=4, help="1..N or inf (default 4)")
-    s.add_argument("--baseline", action="store_true", help="plan everything first, then execute")
-    s.add_argument("--seed", type=int, default=0)
-    s.add_argument("--time-limit", type=float, default=600.0, help="seconds (default 600)")
-    s.add_argument("--move-prob", type=float, help="chance an object moves after each action")
-    s.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
-    s.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
-    s.add_argument(
-        "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES, default="last_resort",
-        help="beyond the paper: steep grasps of a cylinder's top when every side grasp is "
-        "blocked; as a last resort (default: when the run would fail otherwise), always or never",
-    )
-    s.add_argument(
-        "--realtime", action="store_true",
-        help="execute at the robot's own speed, so wall time is what a real cell would see",
-    )
-    s.add_argument(
-        "--speculate", action="store_true",
-        help="check the next window and plan its motion while the robot moves",
-    )
+    add_run_flags(s)
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.add_argument("--events", type=Path, help="append every progress event to this JSONL file")
     s.add_argument(
@@ -263,6 +184,7 @@ def main(argv: list[str] | None = None) -> int:
         help="plain loopback TCP with no logins (default: TLS, logins, access control)",
     )
     v.set_defaults(func=_cmd_serve)
+    add_remote_commands(sub)
     sub.add_parser(
         "bench", help="run a benchmark grid and report it like the paper (rhtamp bench --help)"
     )

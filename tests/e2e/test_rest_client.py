@@ -1,0 +1,88 @@
+"""The REST client and `rhtamp submit` / `rhtamp watch` against a running deployment
+(`rhtamp serve`, every service real): submit, follow the events through a dropped
+connection, wait, list and cancel."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from urllib.parse import urlsplit
+
+import pytest
+
+from clients.rest_client import RestClient, RestError
+from proto.messages import RunRequest
+from tests.e2e.conftest import Server
+from tests.e2e.cutting_proxy import CuttingProxy
+
+SCENARIO = "clutter_table/15/problem_0"
+
+
+def test_the_client_follows_a_run_through_a_dropped_connection(server: Server) -> None:
+    url = urlsplit(server.base)
+    assert url.hostname and url.port
+    with CuttingProxy((url.hostname, url.port)) as proxy, RestClient(
+        proxy.url, server.key, retry_s=0.2
+    ) as api:
+        run = api.submit(RunRequest(scenario=SCENARIO, horizon=4))
+        assert run.status in ("queued", "running") and run.request.scenario == SCENARIO
+        events = list(api.events(run.id))
+        # The first stream was cut mid-way; the next one resumed after the last event.
+        assert proxy.cuts == 1 and proxy.streams >= 2
+        assert [e.seq for e in events] == list(range(1, len(events) + 1))
+        assert events[0].kind == "run_started" and events[-1].kind == "run_finished"
+        done = api.wait(run.id, timeout_s=60)
+        assert done.status == "succeeded" and done.result is not None
+        assert done.result.actions[-1] == "pick(object_0, table)"
+        assert run.id in [r.id for r in api.list(limit=10)]
+        # Asking again from a later event gives only what follows it.
+        tail = list(api.events(run.id, after=len(events) - 2))
+        assert [e.seq for e in tail] == [len(events) - 1, len(events)]
+
+
+def test_the_client_cancels_and_names_what_the_gateway_refuses(server: Server) -> None:
+    with RestClient(server.base, server.key) as api:
+        run = api.submit(RunRequest(scenario=SCENARIO, horizon=1))
+        api.cancel(run.id)
+        assert api.wait(run.id, timeout_s=120).status == "cancelled"
+        with pytest.raises(RestError) as refused:
+            api.cancel(run.id)
+        assert refused.value.status == 409 and refused.value.loc == ["path", "run_id"]
+        with pytest.raises(RestError) as missing:
+            api.submit(RunRequest(scenario="clutter_table/15/nope"))
+        assert missing.value.status == 422 and missing.value.loc == ["body", "scenario"]
+    with RestClient(server.base, "not-a-key-of-this-gateway") as stranger, pytest.raises(
+        RestError
+    ) as unknown:
+        stranger.get(run.id)
+    assert unknown.value.status == 401
+
+
+def _rhtamp(server: Server, *args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "clients.cli", *args, "--url", server.base],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+        env={**os.environ, "RHTAMP_API_KEY": server.key},
+    )
+
+
+def test_submit_watch_and_watch_again_on_the_command_line(server: Server) -> None:
+    done = _rhtamp(server, "submit", SCENARIO, "--horizon", "4", "--watch")
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("submitted ") and any("horizon @" in line for line in lines)
+    run_id = lines[0].split()[1]
+    assert f"{run_id}: succeeded" in done.stdout
+    again = _rhtamp(server, "watch", run_id, "--json")
+    assert again.returncode == 0, again.stderr
+    record = json.loads(again.stdout.strip().splitlines()[-1])
+    assert record["id"] == run_id and record["status"] == "succeeded"
+    bad = _rhtamp(server, "submit", "clutter_table/15/nope")
+    assert bad.returncode == 2 and "scenario" in bad.stderr and "Traceback" not in bad.stderr
+    gone = _rhtamp(server, "watch", "000000000000")
+    assert gone.returncode == 2 and "404" in gone.stderr
