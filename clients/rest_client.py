@@ -110,6 +110,11 @@ class RestClient:
     def list(self, limit: int = 100) -> list[RunRecord]:
         return _RECORDS.validate_python(self._call("GET", "/v1/runs", params={"limit": limit}))
 
+    def get_health(self) -> dict[str, Any]:
+        """`GET /healthz`: which services the gateway sees alive."""
+        health: dict[str, Any] = self._call("GET", "/healthz")
+        return health
+
     def cancel(self, run_id: str) -> RunRecord:
         return RunRecord.model_validate(self._call("POST", f"/v1/runs/{run_id}/cancel"))
 

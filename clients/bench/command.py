@@ -13,6 +13,8 @@ import sys
 import time
 from pathlib import Path
 
+import httpx
+
 from clients.bench.deployment import Layout, StackSubmitter
 from clients.bench.grid import (
     DEFAULT_MODES,
@@ -25,6 +27,7 @@ from clients.bench.grid import (
     parse_instances,
 )
 from clients.bench.report import write_report
+from clients.bench.rest import RestSubmitter
 from clients.bench.runner import (
     BenchAborted,
     latest,
@@ -32,6 +35,7 @@ from clients.bench.runner import (
     pending,
     run_trials,
 )
+from clients.rest_client import RestError, api_key, checked_url
 from clients.supervisor import Interrupted, stop_on_signals
 from proto.messages import GRASPS_FROM_ABOVE_CHOICES
 from services.common.scenarios import ScenarioError
@@ -111,6 +115,11 @@ def run_parser() -> argparse.ArgumentParser:
     ap.add_argument(
         "--out", type=Path, default=Path("bench.jsonl"), help="results file (appended, resumable)"
     )
+    ap.add_argument(
+        "--url", help="run on this deployment's gateway over REST instead of a local stack "
+        "(--replicas and --log-dir are then the deployment's own)",
+    )
+    ap.add_argument("--key-file", type=Path, help="its API key (default: RHTAMP_API_KEY)")
     ap.add_argument("--report", type=Path, help="Markdown report (default: --out with .md)")
     ap.add_argument("--no-report", action="store_true", help="write only the JSONL")
     ap.add_argument("--no-charts", action="store_true", help="no PNG charts")
@@ -167,6 +176,7 @@ def _run(argv: list[str]) -> int:
             time_limit_s=args.time_limit,
         )
         layout = Layout(workers=args.workers, replicas=args.replicas)
+        remote = None if args.url is None else (checked_url(args.url), api_key(args.key_file))
     except (ValueError, ScenarioError) as exc:
         print(f"rhtamp bench: {exc}", file=sys.stderr)
         return 2
@@ -176,7 +186,7 @@ def _run(argv: list[str]) -> int:
         print(f"{len(trials)} trials", file=sys.stderr)
         return 0
     command = "rhtamp bench " + " ".join(shlex.quote(a) for a in argv)
-    code = run_grid(trials, args.out, layout, command, args.retry_failed, args.log_dir)
+    code = run_grid(trials, args.out, layout, command, args.retry_failed, args.log_dir, remote)
     return _final_report(args, code)
 
 
@@ -187,8 +197,10 @@ def run_grid(
     command: str,
     retry_failed: bool = False,
     log_dir: Path | None = None,
+    remote: tuple[str, str] | None = None,
 ) -> int:
-    """Run what `out` does not hold yet on one local deployment; the bench's exit code."""
+    """Run what `out` does not hold yet on one local deployment (or on the running one
+    at `remote`, its URL and API key); the bench's exit code."""
     todo = pending(trials, latest(load_records(out)), retry_failed)
     if not todo:
         print(f"rhtamp bench: all {len(trials)} trials are in {out}", file=sys.stderr)
@@ -197,13 +209,14 @@ def run_grid(
     t0 = time.monotonic()
     try:
         # `kill` stops the bench as Ctrl-C does: the deployment is shut down, not orphaned.
-        with stop_on_signals(), StackSubmitter(layout, log_dir=log_dir) as submitter:
-            print(
-                f"rhtamp bench: deployment up in {time.monotonic() - t0:.1f} s "
-                f"(replicas {submitter.stack.replicas}; logs in {submitter.stack.log_dir})",
-                file=sys.stderr,
-                flush=True,
+        with stop_on_signals(), _deployment(layout, log_dir, remote) as submitter:
+            where = (
+                f"at {submitter.url}"
+                if isinstance(submitter, RestSubmitter)
+                else f"up in {time.monotonic() - t0:.1f} s (replicas "
+                f"{submitter.stack.replicas}; logs in {submitter.stack.log_dir})"
             )
+            print(f"rhtamp bench: deployment {where}", file=sys.stderr, flush=True)
             summary = run_trials(
                 trials, out, submitter.submit, workers=layout.workers, retry_failed=retry_failed
             )
@@ -223,10 +236,16 @@ def run_grid(
             file=sys.stderr,
         )
         return exc.exit_code if isinstance(exc, Interrupted) else 130  # 143 for SIGTERM
-    except (TimeoutError, RuntimeError) as exc:
+    except (TimeoutError, RuntimeError, RestError, httpx.HTTPError) as exc:
         print(f"rhtamp bench: deployment failed: {exc}", file=sys.stderr)
         return 3
     return 0
+
+
+def _deployment(
+    layout: Layout, log_dir: Path | None, remote: tuple[str, str] | None
+) -> StackSubmitter | RestSubmitter:
+    return StackSubmitter(layout, log_dir=log_dir) if remote is None else RestSubmitter(*remote)
 
 
 def _final_report(args: argparse.Namespace, code: int) -> int:

@@ -72,6 +72,7 @@ class TrialRecord(BaseModel):
     started_at: float = 0.0  # unix time
     finished_at: float = 0.0
     code_version: str = ""  # the commit the trial ran (see code_version())
+    deployment: str = ""  # the gateway a remote trial ran on (rhtamp bench --url)
 
     @property
     def key(self) -> str:

@@ -8,10 +8,12 @@ import json
 import os
 import subprocess
 import sys
+from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
 
+from clients.bench.runner import load_records
 from clients.rest_client import RestClient, RestError
 from proto.messages import RunRequest
 from tests.e2e.conftest import Server
@@ -86,3 +88,26 @@ def test_submit_watch_and_watch_again_on_the_command_line(server: Server) -> Non
     assert bad.returncode == 2 and "scenario" in bad.stderr and "Traceback" not in bad.stderr
     gone = _rhtamp(server, "watch", "000000000000")
     assert gone.returncode == 2 and "404" in gone.stderr
+
+
+def test_the_bench_runs_its_grid_on_a_running_deployment(server: Server, tmp_path: Path) -> None:
+    out = tmp_path / "remote.jsonl"
+    done = subprocess.run(
+        [
+            sys.executable, "-m", "clients.cli", "bench", SCENARIO, "--modes", "1,4",
+            "--workers", "2", "--url", server.base, "--out", str(out), "--no-charts",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+        env={**os.environ, "RHTAMP_API_KEY": server.key},
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert f"deployment at {server.base}" in done.stderr
+    records = load_records(out)
+    assert sorted(r.mode for r in records) == ["h=1", "h=4"]
+    for r in records:
+        assert r.succeeded and r.deployment == server.base and r.code_version == ""
+        assert r.actions >= 3 and r.execution_s > 0 and r.run_id
+    assert out.with_suffix(".md").exists()
