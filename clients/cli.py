@@ -18,12 +18,7 @@ from clients.remote import add_remote_commands
 from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
 from clients.run_flags import add_run_flags, run_request
 from clients.supervisor import Interrupted, stop_on_signals
-from proto.messages import (
-    RunEvent,
-    RunRequest,
-    RunResult,
-    StartRun,
-)
+from proto.runs import RunEvent, RunRequest, RunResult, StartRun
 from services.common.bus import Client, ServiceError
 from services.common.bus_secrets import ensure_api_keys_file
 from services.common.config import open_session

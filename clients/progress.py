@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from proto.messages import RunEvent
+from proto.runs import RunEvent
 
 SHOWN = (
     "execution",

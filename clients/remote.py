@@ -22,7 +22,7 @@ from pydantic import ValidationError
 from clients.progress import progress_line
 from clients.rest_client import RestClient, RestError, api_key
 from clients.run_flags import add_run_flags, run_request
-from proto.messages import RunRecord
+from proto.runs import RunRecord
 from services.common.scenarios import ScenarioError
 
 # Exit codes: 0 the run succeeded (or was queued, without --watch), 1 it ended

@@ -22,7 +22,7 @@ from urllib.parse import urlsplit
 import httpx
 from pydantic import TypeAdapter, ValidationError
 
-from proto.messages import RunEvent, RunRecord, RunRequest
+from proto.runs import RunEvent, RunRecord, RunRequest
 
 FINAL_STATUSES = ("succeeded", "failed", "cancelled")
 # An API key from the environment, or from the file `rhtamp serve` writes (`name:key`).

@@ -17,16 +17,8 @@ from collections.abc import Callable
 import zenoh
 
 from proto.keys import events_key
-from proto.messages import (
-    Ack,
-    RunAccepted,
-    RunEvent,
-    RunHistory,
-    RunHistoryRequest,
-    RunRef,
-    RunResult,
-    StartRun,
-)
+from proto.messages import Ack, RunRef
+from proto.runs import RunAccepted, RunEvent, RunHistory, RunHistoryRequest, RunResult, StartRun
 from services.common.bus import Client, ServiceError
 
 # How often a follower asks for news without a nudge, and its patience per call.

@@ -6,7 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from proto.messages import GRASPS_FROM_ABOVE_CHOICES, Horizon, RunRequest
+from proto.messages import GRASPS_FROM_ABOVE_CHOICES
+from proto.runs import Horizon, RunRequest
 from proto.scene import Scene
 from services.common.scenarios import load_scene
 

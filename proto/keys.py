@@ -32,14 +32,10 @@ from proto.messages import (
     PlanReply,
     PlanRequest,
     Pong,
-    RunAccepted,
-    RunEvent,
-    RunHistory,
-    RunHistoryRequest,
     RunRef,
-    StartRun,
     WorldCreated,
 )
+from proto.runs import RunAccepted, RunEvent, RunHistory, RunHistoryRequest, StartRun
 
 SCHEMA_PREFIX = "rhtamp.v1"
 SERVICES = ("task_planner", "reasoner", "motion_planner", "simulator", "executive")

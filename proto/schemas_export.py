@@ -10,7 +10,8 @@ import json
 from pathlib import Path
 
 from proto.keys import EVENT_TYPE, METHODS, schema_name
-from proto.messages import Message, RunRecord, RunRequest, RunResult
+from proto.messages import Message
+from proto.runs import RunRecord, RunRequest, RunResult
 from proto.scene import Scene
 
 SCHEMA_DIR = Path(__file__).with_name("schemas")

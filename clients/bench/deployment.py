@@ -21,7 +21,7 @@ from clients.bench.grid import Trial
 from clients.bench.runner import BenchAborted, TrialRecord, code_version, record_for
 from clients.local import LocalStack
 from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
-from proto.messages import RunEvent, RunResult, StartRun
+from proto.runs import RunEvent, RunResult, StartRun
 from services.common.bus import ServiceError
 from services.common.config import open_session
 from services.common.scenarios import scene_for

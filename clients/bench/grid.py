@@ -13,7 +13,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from proto.messages import GraspsFromAbove, Horizon, RunRequest
+from proto.messages import GraspsFromAbove
+from proto.runs import Horizon, RunRequest
 from proto.scene import Scene
 from services.common.scenarios import ScenarioError, load_scene, resolve, scenario_root
 

@@ -12,7 +12,7 @@ from types import TracebackType
 from clients.bench.grid import Trial
 from clients.bench.runner import BenchAborted, TrialRecord, record_for
 from clients.rest_client import RestClient, RestError
-from proto.messages import RunResult
+from proto.runs import RunResult
 
 # While the gateway's queue is full (429), a trial asks again this often.
 QUEUE_FULL_RETRY_S = 2.0

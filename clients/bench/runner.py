@@ -21,7 +21,7 @@ from typing import TextIO
 from pydantic import BaseModel, ConfigDict, ValidationError
 
 from clients.bench.grid import Trial, trial_key
-from proto.messages import RunResult
+from proto.runs import RunResult
 
 
 class TrialRecord(BaseModel):

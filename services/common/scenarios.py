@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 from pydantic import ValidationError
 
-from proto.messages import RunRequest
+from proto.runs import RunRequest
 from proto.scene import Scene
 
 _DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "scenarios"

@@ -14,7 +14,6 @@ from proto.messages import (
     ActionGeometry,
     CheckReply,
     CheckRequest,
-    EventKind,
     ExecuteReply,
     ExecuteRequest,
     MotionReply,
@@ -22,6 +21,7 @@ from proto.messages import (
     RunRef,
     WorldState,
 )
+from proto.runs import EventKind
 from services.executive.run_state import RunState
 from services.executive.speculation import AheadWork
 from services.executive.state import observed_world

@@ -12,7 +12,7 @@ import threading
 import time
 from dataclasses import dataclass, field
 
-from proto.messages import RunEvent, RunHistory, RunHistoryRequest
+from proto.runs import RunEvent, RunHistory, RunHistoryRequest
 
 
 @dataclass

@@ -12,15 +12,8 @@ from __future__ import annotations
 import contextlib
 import time
 
-from proto.messages import (
-    Action,
-    ActionGeometry,
-    CreateWorld,
-    MotionReply,
-    RunRef,
-    RunResult,
-    WorldState,
-)
+from proto.messages import Action, ActionGeometry, CreateWorld, MotionReply, RunRef, WorldState
+from proto.runs import RunResult
 from services.executive.execution import Execution
 from services.executive.recovery import _unsupported as _unsupported
 from services.executive.settings import EventSink, RunFailed, RunSettings, Workers

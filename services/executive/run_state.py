@@ -7,7 +7,8 @@ from __future__ import annotations
 import threading
 import time
 
-from proto.messages import ActionGeometry, Timing
+from proto.messages import ActionGeometry
+from proto.runs import Timing
 from proto.scene import Scene
 from services.executive.knowledge import Knowledge
 from services.executive.settings import EventSink, RunFailed, RunSettings, Workers

@@ -14,16 +14,8 @@ from typing import Any
 import zenoh
 
 from proto.keys import EVENT_TYPE, events_key, hold_key
-from proto.messages import (
-    Ack,
-    EventKind,
-    RunAccepted,
-    RunEvent,
-    RunHistory,
-    RunHistoryRequest,
-    RunRef,
-    StartRun,
-)
+from proto.messages import Ack, RunRef
+from proto.runs import EventKind, RunAccepted, RunEvent, RunHistory, RunHistoryRequest, StartRun
 from services.common.bus import Client, ServiceError, encoding_for
 from services.common.config import BusConfig
 from services.common.runtime import default_instance, run_service

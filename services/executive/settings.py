@@ -12,7 +12,6 @@ from proto.messages import (
     CheckReply,
     CheckRequest,
     CreateWorld,
-    EventKind,
     ExecuteReply,
     ExecuteRequest,
     GraspsFromAbove,
@@ -24,6 +23,7 @@ from proto.messages import (
     RunRef,
     WorldCreated,
 )
+from proto.runs import EventKind
 from services.executive.state import DEFAULT_POSITION_TOLERANCE
 
 

@@ -14,14 +14,8 @@ from typing import Protocol
 import zenoh
 
 from proto.keys import SERVICES, events_key
-from proto.messages import (
-    Ack,
-    RunAccepted,
-    RunHistory,
-    RunHistoryRequest,
-    RunRef,
-    StartRun,
-)
+from proto.messages import Ack, RunRef
+from proto.runs import RunAccepted, RunHistory, RunHistoryRequest, StartRun
 from services.common.bus import Client
 
 log = logging.getLogger("rhtamp.gateway")

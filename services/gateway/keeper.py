@@ -21,7 +21,7 @@ import threading
 import time
 from collections.abc import Callable
 
-from proto.messages import RunResult, StartRun
+from proto.runs import RunResult, StartRun
 from services.common.bus import ServiceError
 from services.common.scenarios import ScenarioError, scene_for
 from services.gateway.backend import Backend

@@ -15,7 +15,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
-from proto.messages import RunEvent, RunRecord, RunRequest, RunResult, RunStatus
+from proto.runs import RunEvent, RunRecord, RunRequest, RunResult, RunStatus
 
 log = logging.getLogger("rhtamp.gateway")
 

@@ -22,14 +22,12 @@ from proto.messages import (
     MotionRequest,
     Observation,
     PlanRequest,
-    RunHistoryRequest,
     RunRef,
-    RunRequest,
-    StartRun,
     Trajectory,
     WorldCreated,
     WorldState,
 )
+from proto.runs import RunHistoryRequest, RunRequest, StartRun
 from proto.scene import Pose
 from services.common.bus import Client, ServiceError, encoding_for
 from services.common.config import BusConfig

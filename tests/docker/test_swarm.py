@@ -18,7 +18,7 @@ import pytest
 
 from clients.local import free_port
 from clients.rest_client import RestClient
-from proto.messages import RunRecord, RunRequest
+from proto.runs import RunRecord, RunRequest
 from tests.docker.test_compose import admin_key
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -18,7 +18,7 @@ import zenoh
 
 from clients.local import free_port
 from proto.keys import events_key
-from proto.messages import RunEvent, RunResult
+from proto.runs import RunEvent, RunResult
 from services.common.config import BusConfig
 from tests.conftest import LOG_DIR, Spawn
 

@@ -15,7 +15,7 @@ import pytest
 
 from clients.bench.runner import load_records
 from clients.rest_client import RestClient, RestError
-from proto.messages import RunRequest
+from proto.runs import RunRequest
 from tests.e2e.conftest import Server
 from tests.e2e.cutting_proxy import CuttingProxy
 

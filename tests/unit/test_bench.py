@@ -33,7 +33,7 @@ from clients.bench.runner import (
     run_trials,
 )
 from clients.local import LocalStack
-from proto.messages import RunResult, Timing
+from proto.runs import RunResult, Timing
 
 # shared/ lies beside the checkout (the developers' and CI's layout).
 PAPER_TEXT = Path(__file__).resolve().parents[3] / "shared" / "paper" / "rh-tamp-paper.txt"

@@ -9,7 +9,8 @@ import pytest
 import zenoh
 
 from proto.keys import method
-from proto.messages import Ack, Ping, Pong, RunAccepted, RunRef, StartRun
+from proto.messages import Ack, Ping, Pong, RunRef
+from proto.runs import RunAccepted, StartRun
 from services.common.bus import Client, ServiceError, encoding_for, serve
 from services.common.config import BusConfig
 

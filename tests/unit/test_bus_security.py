@@ -28,13 +28,10 @@ from proto.messages import (
     ExecuteRequest,
     Message,
     Observation,
-    RunAccepted,
-    RunEvent,
     RunRef,
-    RunRequest,
-    StartRun,
     WorldCreated,
 )
+from proto.runs import RunAccepted, RunEvent, RunRequest, StartRun
 from services.common.bus import Client, Handler, ServiceError, encoding_for, serve
 from services.common.bus_secrets import ROUTER, ensure_secrets
 from services.common.config import BusConfig, BusOpenError, open_session

@@ -16,7 +16,6 @@ from proto.messages import (
     CheckReply,
     CheckRequest,
     CreateWorld,
-    EventKind,
     ExecuteReply,
     ExecuteRequest,
     Failure,
@@ -29,6 +28,7 @@ from proto.messages import (
     Trajectory,
     WorldCreated,
 )
+from proto.runs import EventKind
 from proto.scene import Pose
 from services.common.scenarios import load_scene
 from services.executive.loop import Run, RunSettings

@@ -12,14 +12,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from proto.messages import (
-    WALL_LIMIT_FACTOR,
-    RunAccepted,
-    RunEvent,
-    RunHistory,
-    RunResult,
-    StartRun,
-)
+from proto.runs import WALL_LIMIT_FACTOR, RunAccepted, RunEvent, RunHistory, RunResult, StartRun
 from services.common.bus import ServiceError
 from services.gateway.app import create_app
 from services.gateway.auth import ApiKeys

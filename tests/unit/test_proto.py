@@ -6,7 +6,7 @@ import pytest
 from pydantic import ValidationError
 
 from proto.keys import METHODS, alive_key, events_key, method, parse_alive_key
-from proto.messages import RunRequest
+from proto.runs import RunRequest
 from proto.scene import Scene
 from proto.schemas_export import SCHEMA_DIR, render
 from services.common.scenarios import ScenarioError, load_scene, scene_for

@@ -14,7 +14,7 @@ from typing import Annotated
 from fastapi import APIRouter, Depends, Header, Query, Response
 from fastapi.responses import StreamingResponse
 
-from proto.messages import RunEvent, RunRecord, RunRequest, RunResult
+from proto.runs import RunEvent, RunRecord, RunRequest, RunResult
 from services.common.bus import ServiceError
 from services.common.scenarios import ScenarioError, scene_for
 from services.gateway.auth import Principal, principal
