@@ -9,11 +9,12 @@ import sys
 import threading
 import uuid
 from pathlib import Path
+from typing import TextIO
 
 from pydantic import ValidationError
 
+from clients.live_view import RunDisplay
 from clients.local import LocalStack
-from clients.progress import progress_line
 from clients.remote import add_remote_commands
 from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
 from clients.run_flags import add_run_flags, run_request
@@ -29,24 +30,24 @@ def solve(
     request: RunRequest,
     as_json: bool = False,
     log_dir: Path | None = None,
-    out: object = sys.stdout,
+    out: TextIO = sys.stdout,
     events_file: Path | None = None,
     secure: bool = True,
 ) -> tuple[RunResult, dict[str, int]]:
     """Start every service locally, run one problem; its result and each service's pid."""
     scene = scene_for(request)
     run_id = uuid.uuid4().hex[:12]
-    say = (lambda _s: None) if as_json else (lambda s: print(s, file=out, flush=True))  # type: ignore[call-overload]
+    display = RunDisplay(out, quiet=as_json)
 
     def on_event(ev: RunEvent) -> None:
         if events_file is not None:
             with events_file.open("a") as f:
                 f.write(ev.model_dump_json() + "\n")
-        line = progress_line(ev)
-        if line:
-            say(line)
+        display.show(ev)
 
+    say = display.say
     with (
+        display,
         LocalStack(log_dir=log_dir, secure=secure) as stack,
         open_session(stack.bus) as session,
     ):

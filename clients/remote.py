@@ -19,7 +19,7 @@ from typing import Any
 import httpx
 from pydantic import ValidationError
 
-from clients.progress import progress_line
+from clients.live_view import RunDisplay
 from clients.rest_client import RestClient, RestError, api_key
 from clients.run_flags import add_run_flags, run_request
 from proto.runs import RunRecord
@@ -81,10 +81,9 @@ def _cmd_watch(args: argparse.Namespace) -> int:
 
 
 def _follow(api: RestClient, run_id: str, as_json: bool) -> int:
-    for ev in api.events(run_id):
-        line = progress_line(ev)
-        if line and not as_json:
-            print(line, flush=True)
+    with RunDisplay(quiet=as_json) as display:
+        for ev in api.events(run_id):
+            display.show(ev)
     record = api.get(run_id)
     _print_record(record, as_json, f"{record.id}: {record.status}")
     return 0 if record.status == "succeeded" else 1

@@ -33,6 +33,17 @@ class Calls(RunState):
     # ------------------------------------------------------------ plumbing
 
     def emit(self, kind: EventKind, message: str, **data: Any) -> None:
+        # The time split so far rides on every event, so a follower draws it live.
+        t = self.timing
+        data.setdefault(
+            "spent",
+            {
+                "task_planning_s": t.task_planning_s,
+                "reasoning_s": t.reasoning_s,
+                "motion_planning_s": t.motion_planning_s,
+                "execution_s": t.execution_s,
+            },
+        )
         self._emit(kind, message, self.iteration, data)
 
     @contextmanager

@@ -827,3 +827,24 @@ def test_robot_idle_time_is_the_wait_between_executions() -> None:
     assert t.robot_idle_s >= 0.05 * checks
     assert t.robot_idle_s <= t.wall_s
     assert t.reasoning_s <= t.robot_idle_s
+
+
+def test_every_event_carries_the_time_split_so_far() -> None:
+    """The live views draw the split from the events: it is there on each, and the
+    robot time it reports grows with each execution up to the result's."""
+    spent: list[tuple[EventKind, dict[str, float]]] = []
+    run = Run(
+        "r",
+        SCENE,
+        RunSettings(horizon=4),
+        ScriptedWorld(),
+        lambda kind, _msg, _it, data: spent.append((kind, data["spent"])),
+    )
+    result = run.run()
+    assert result.status == "succeeded"
+    robot = [s["execution_s"] for k, s in spent if k == "execution"]
+    assert robot == sorted(robot) and robot[-1] == result.timing.execution_s == 9.0
+    assert all(
+        set(s) == {"task_planning_s", "reasoning_s", "motion_planning_s", "execution_s"}
+        for _, s in spent
+    )
