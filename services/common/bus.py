@@ -74,7 +74,9 @@ class Server:
     """Declares one complete queryable per method plus a liveliness token.
 
     Zenoh invokes callbacks on its own threads, which must never block; each query is
-    handed to a worker pool, and the worker replies and then drops the query.
+    handed to a worker pool, and the worker replies and then drops the query. `ping`
+    has a thread of its own, so a health check is answered while every worker is busy
+    (docs/decisions/0032-ping-beside-the-work.md).
     """
 
     def __init__(
@@ -95,6 +97,7 @@ class Server:
         pong = Pong(service=service, instance=instance, pid=os.getpid())
         self._handlers.setdefault("ping", lambda _req: pong)
         self._pool = ThreadPoolExecutor(max_workers=workers, thread_name_prefix=service)
+        self._ping_pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix=f"{service}-ping")
         self._queryables = []
         for m in methods.values():
             q = session.declare_queryable(
@@ -105,8 +108,10 @@ class Server:
         self._token = session.liveliness().declare_token(alive_key(namespace, service, instance))
 
     def _dispatcher(self, m: Method) -> Callable[[zenoh.Query], None]:
+        pool = self._ping_pool if m.name == "ping" else self._pool
+
         def dispatch(query: zenoh.Query) -> None:
-            self._pool.submit(self._answer, m, query)
+            pool.submit(self._answer, m, query)
 
         return dispatch
 
@@ -140,6 +145,7 @@ class Server:
         for q in self._queryables:
             q.undeclare()
         self._pool.shutdown(wait=True, cancel_futures=True)
+        self._ping_pool.shutdown(wait=True, cancel_futures=True)
 
 
 @contextmanager

@@ -19,6 +19,7 @@ import zenoh
 from clients.local import free_port
 from proto.keys import events_key
 from proto.runs import RunEvent, RunResult
+from services.common.bus import Client
 from services.common.config import BusConfig
 from tests.conftest import LOG_DIR, Spawn
 
@@ -200,3 +201,37 @@ def test_a_run_cancelled_over_rest_ends_cancelled_on_its_executive(
     assert gw.record(run_id)["status"] == "cancelled"
     again = httpx.post(f"{gw.base}/v1/runs/{run_id}/cancel", headers=HEADERS, timeout=30)
     assert again.status_code == 409
+
+
+def test_an_executive_killed_takes_only_its_own_runs_down(
+    bus: tuple[BusConfig, zenoh.Session], spawn: Spawn, tmp_path: Path
+) -> None:
+    """Two executives, a run on each (the gateway starts a run on the least loaded);
+    one executive is killed mid-run: its run ends failed with the reason, the other's
+    run goes on to its goal."""
+    config, session = bus
+    procs = {s: spawn(s) for s in WORKERS}
+    procs["executive-5"] = spawn("executive")  # the spawn fixture names it executive-5
+    client = Client(session, config.namespace)
+    deadline = time.monotonic() + 60
+    while len(client.instances("executive")) < 2:
+        assert time.monotonic() < deadline, "the second executive is not alive"
+        time.sleep(0.2)
+    gw = Gateway(config, tmp_path / "runs.sqlite3")
+    gw.start()
+    try:
+        runs = [gw.submit(), gw.submit({**RUN, "seed": 1})]
+        for run_id in runs:
+            gw.wait(run_id, lambda r: r["executive"] is not None, timeout_s=60)
+        held = {gw.record(r)["executive"]: r for r in runs}
+        assert set(held) == {"executive-4", "executive-5"}, held
+        _after_first_execution(gw, held["executive-5"])
+        procs["executive-5"].kill()
+        gw.wait(held["executive-5"], lambda r: r["status"] != "running", timeout_s=15)
+        lost = gw.record(held["executive-5"])
+        assert lost["status"] == "failed" and "gone" in lost["result"]["message"], lost
+        gw.wait(held["executive-4"], lambda r: r["status"] != "running", timeout_s=600)
+        kept = gw.record(held["executive-4"])
+        assert kept["status"] == "succeeded", kept
+    finally:
+        gw.stop()

@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import os
+import threading
 import time
 
 import pytest
 import zenoh
 
 from proto.keys import method
-from proto.messages import Ack, Ping, Pong, RunRef
+from proto.messages import Ack, Ping, PlanReply, PlanRequest, Pong, RunRef
 from proto.runs import RunAccepted, StartRun
 from services.common.bus import Client, ServiceError, encoding_for, serve
 from services.common.config import BusConfig
@@ -93,3 +94,34 @@ def test_discovery_bound_reports_an_outage_early(client: Client) -> None:
         client.call("reasoner", "ping", Ping(), Pong, timeout_s=60.0, discovery_s=0.5)
     assert info.value.code == "unavailable"
     assert time.monotonic() - t0 < 30  # it did not sit out the 60 s call timeout
+
+
+def test_ping_is_answered_while_every_worker_is_busy(
+    bus: tuple[BusConfig, zenoh.Session], client: Client
+) -> None:
+    """A health check pings: a service whose workers are all on long requests still
+    answers it, or an orchestrator would replace a replica for being busy."""
+    config, session = bus
+    release = threading.Event()
+    started = threading.Semaphore(0)
+
+    def plan(req: PlanRequest) -> PlanReply:
+        started.release()
+        release.wait(30)
+        return PlanReply(status="solved")
+
+    def call() -> None:
+        request = PlanRequest(objects=[], surfaces=[], init=[], goal=[])
+        client.call("task_planner", "plan", request, PlanReply, timeout_s=30)
+
+    with serve(session, config.namespace, "task_planner", "busy", {"plan": plan}, workers=2):
+        calls = [threading.Thread(target=call) for _ in range(3)]  # 2 on workers, 1 queued
+        for t in calls:
+            t.start()
+        assert started.acquire(timeout=10) and started.acquire(timeout=10)
+        try:
+            assert client.ping("task_planner", timeout_s=2.0).instance == "busy"
+        finally:
+            release.set()
+            for t in calls:
+                t.join(timeout=30)
