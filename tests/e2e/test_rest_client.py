@@ -6,6 +6,9 @@ from __future__ import annotations
 
 import json
 import os
+import pty
+import re
+import select
 import subprocess
 import sys
 from pathlib import Path
@@ -78,6 +81,7 @@ def test_submit_watch_and_watch_again_on_the_command_line(server: Server) -> Non
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
     assert lines[0].startswith("submitted ") and any("horizon @" in line for line in lines)
+    assert "\x1b[" not in done.stdout  # a pipe gets plain lines, never a redrawn panel
     run_id = lines[0].split()[1]
     assert f"{run_id}: succeeded" in done.stdout
     again = _rhtamp(server, "watch", run_id, "--json")
@@ -88,6 +92,48 @@ def test_submit_watch_and_watch_again_on_the_command_line(server: Server) -> Non
     assert bad.returncode == 2 and "scenario" in bad.stderr and "Traceback" not in bad.stderr
     gone = _rhtamp(server, "watch", "000000000000")
     assert gone.returncode == 2 and "404" in gone.stderr
+
+
+def _on_a_terminal(server: Server, *args: str) -> tuple[int, str]:
+    """`rhtamp ARGS --url ...` with a pseudo-terminal as its stdout: its exit code and
+    everything it wrote."""
+    master, slave = pty.openpty()
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "clients.cli", *args, "--url", server.base],
+        stdin=subprocess.DEVNULL, stdout=slave, stderr=slave, close_fds=True,
+        env={**os.environ, "RHTAMP_API_KEY": server.key, "TERM": "xterm-256color",
+             "COLUMNS": "100"},
+    )
+    os.close(slave)
+    out = bytearray()
+    try:
+        while True:
+            ready, _, _ = select.select([master], [], [], 600)
+            assert ready, "no output for 600 s"
+            try:
+                chunk = os.read(master, 65536)
+            except OSError:  # EIO: every writer has closed the terminal
+                break
+            if not chunk:
+                break
+            out += chunk
+    finally:
+        os.close(master)
+    return proc.wait(timeout=60), out.decode(errors="replace")
+
+
+def test_watch_on_a_terminal_draws_the_live_panel(server: Server) -> None:
+    """On a pseudo-terminal `submit --watch` redraws its panel (escape codes, the
+    window, the time split) above the plain summary; in a pipe (the test above) it
+    prints only plain lines."""
+    code, text = _on_a_terminal(server, "submit", SCENARIO, "--horizon", "4", "--watch")
+    assert code == 0, text[-2000:]
+    plain = re.sub(r"\x1b\[[0-9;?]*[A-Za-z]", "", text)
+    assert "\x1b[" in text
+    assert re.search(r"window +pick\(object_\d+, table\)", plain), plain[-2000:]
+    split = r"task [\d.]+ s +reasoning [\d.]+ s +motion [\d.]+ s +robot [1-9][\d.]* s"
+    assert re.search(split, plain), plain[-2000:]
+    assert "[succeeded]" in plain and ": succeeded" in plain
 
 
 def test_the_bench_runs_its_grid_on_a_running_deployment(server: Server, tmp_path: Path) -> None:
