@@ -4,6 +4,7 @@ Key space (``ns`` comes from config, so tests and runs stay apart):
   <ns>/alive/<service>/<instance>               liveliness token of a live instance
   <ns>/svc/<service>/<instance>/<method>        a complete queryable (request/reply)
   <ns>/run/<run_id>/events                      progress events of one run
+  <ns>/run/<run_id>/world                       the run's world while it executes (frames)
   <ns>/hold/<service>/<instance>/<run_id>       liveliness token: this instance holds this run
 
 Liveliness lives under ``alive`` rather than DESIGN.md's ``@alive``: chunks that start
@@ -34,6 +35,7 @@ from proto.messages import (
     Pong,
     RunRef,
     WorldCreated,
+    WorldFrame,
 )
 from proto.runs import RunAccepted, RunEvent, RunHistory, RunHistoryRequest, StartRun
 
@@ -48,6 +50,9 @@ RUN_CLIENTS = frozenset({"gateway", "cli"})
 # Only the executive publishes run events; only run clients receive them.
 EVENT_PUBLISHERS = frozenset({"executive"})
 EVENT_SUBSCRIBERS = RUN_CLIENTS
+# Only the simulator publishes a run's world frames; run clients (and viewers) watch.
+FRAME_PUBLISHERS = frozenset({"simulator"})
+FRAME_SUBSCRIBERS = RUN_CLIENTS
 
 
 @dataclass(frozen=True)
@@ -105,6 +110,8 @@ METHODS: dict[str, dict[str, Method]] = {
 }
 
 EVENT_TYPE = RunEvent
+# What is put on a run's world key.
+FRAME_TYPE = WorldFrame
 
 
 def method(service: str, name: str) -> Method:
@@ -130,6 +137,10 @@ def parse_alive_key(key: str) -> tuple[str, str]:
 
 def events_key(ns: str, run_id: str) -> str:
     return f"{ns}/run/{run_id}/events"
+
+
+def world_key(ns: str, run_id: str) -> str:
+    return f"{ns}/run/{run_id}/world"
 
 
 def hold_key(ns: str, service: str, instance: str, run_id: str) -> str:

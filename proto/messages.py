@@ -232,6 +232,18 @@ class ExecuteReply(Message):
     perturbations: list[str] = []
 
 
+class WorldFrame(Message):
+    """One run's world at one instant of an execution, as the simulator steps it: what
+    a viewer draws. Published on `run/<run_id>/world`, only while someone listens."""
+
+    run_id: RunId
+    seq: int = Field(ge=0, description="frames of this run so far")
+    sim_time_s: float = 0.0
+    q: list[float] = Field(description="the arm's joint positions")
+    fingers: list[float] = []
+    objects: dict[str, Pose] = {}
+
+
 class Observation(Message):
     objects: dict[str, Pose]
     q: list[float]

@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from proto.keys import EVENT_TYPE, METHODS, schema_name
+from proto.keys import EVENT_TYPE, FRAME_TYPE, METHODS, schema_name
 from proto.messages import Message
 from proto.runs import RunRecord, RunRequest, RunResult
 from proto.scene import Scene
@@ -23,7 +23,7 @@ def exported_models() -> list[type[Message] | type[Scene]]:
         for m in methods.values():
             models[m.request.__name__] = m.request
             models[m.reply.__name__] = m.reply
-    for extra in (EVENT_TYPE, RunRequest, RunResult, RunRecord):
+    for extra in (EVENT_TYPE, FRAME_TYPE, RunRequest, RunResult, RunRecord):
         models[extra.__name__] = extra
     return [models[k] for k in sorted(models)]
 

@@ -29,6 +29,8 @@ import zenoh
 from proto.keys import (
     EVENT_PUBLISHERS,
     EVENT_SUBSCRIBERS,
+    FRAME_PUBLISHERS,
+    FRAME_SUBSCRIBERS,
     METHODS,
     PRINCIPALS,
     RUN_CLIENTS,
@@ -114,6 +116,13 @@ def rules_for(namespace: str, principal: str) -> list[dict[str, Any]]:
     if principal in EVENT_SUBSCRIBERS:
         r.allow("subscribe", "ingress", ["declare_subscriber"], events)
         r.allow("subscribe", "egress", ["put"], events)
+    frames = [f"{ns}/run/*/world"]
+    if principal in FRAME_PUBLISHERS:
+        r.allow("publish-frames", "ingress", ["put"], frames)
+        r.allow("publish-frames", "egress", ["declare_subscriber"], frames)
+    if principal in FRAME_SUBSCRIBERS:
+        r.allow("watch-frames", "ingress", ["declare_subscriber"], frames)
+        r.allow("watch-frames", "egress", ["put"], frames)
     if principal in observers():
         watched = [f"{ns}/alive/**", f"{ns}/hold/**"]
         r.allow(

@@ -7,7 +7,8 @@
 - A `destroy` for a world still being built (its create timed out on the caller's
   side) is remembered, and the world is dropped as soon as it is finished.
 `on_hold` / `on_release` tell the service adapter which runs this process holds, so
-it can announce them on the bus.
+it can announce them on the bus; `frame_sink` gives a world a sink for its frames
+(frame_feed.py), or none.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from proto.messages import (
     WorldCreated,
 )
 from services.common.bus import ServiceError
+from services.simulator.frame_feed import DEFAULT_FRAMES, FrameFeed, FrameOptions, FrameSink
 from services.simulator.physics import DEFAULT_PHYSICS, PhysicsParams
 from services.simulator.world import SimWorld
 
@@ -44,6 +46,10 @@ def _noop(_run_id: str) -> None:
     pass
 
 
+def _no_sink(_run_id: str) -> FrameSink | None:
+    return None
+
+
 class Simulator:
     """Safe to call from several threads: calls on one world are serialised, different
     worlds proceed independently."""
@@ -55,8 +61,11 @@ class Simulator:
         on_hold: Callable[[str], None] = _noop,
         on_release: Callable[[str], None] = _noop,
         clock: Callable[[], float] = time.monotonic,
+        frame_sink: Callable[[str], FrameSink | None] = _no_sink,
+        frames: FrameOptions = DEFAULT_FRAMES,
     ) -> None:
         self.physics, self.limits = physics, limits
+        self._frame_sink, self._frames = frame_sink, frames
         self._on_hold, self._on_release, self._clock = on_hold, on_release, clock
         self._worlds: dict[str, tuple[SimWorld, threading.Lock]] = {}
         self._touched: dict[str, float] = {}
@@ -88,6 +97,10 @@ class Simulator:
             world = SimWorld(
                 scene, seed=request.seed, physics=self.physics, realtime=request.realtime
             )
+            sink = self._frame_sink(request.run_id)
+            if sink is not None:
+                every = round(self._frames.period_s / self.physics.dt)
+                world.feed = FrameFeed(request.run_id, sink, every)
         finally:
             with self._lock:
                 self._building.discard(request.run_id)

@@ -1,5 +1,6 @@
 """The simulator on the bus: one PyBullet world per run, each announced by a hold
-token `<ns>/hold/simulator/<instance>/<run_id>` while this process has it."""
+token `<ns>/hold/simulator/<instance>/<run_id>` while this process has it, and its
+frames put on `<ns>/run/<run_id>/world` while anyone subscribes to them."""
 
 from __future__ import annotations
 
@@ -8,9 +9,12 @@ import threading
 
 import zenoh
 
-from proto.keys import hold_key
+from proto.keys import FRAME_TYPE, hold_key, world_key
+from proto.messages import WorldFrame
+from services.common.bus import encoding_for
 from services.common.config import BusConfig
 from services.common.runtime import default_instance, run_service
+from services.simulator.frame_feed import FrameSink
 from services.simulator.registry import RegistryLimits, Simulator
 
 REAP_INTERVAL_S = 30.0
@@ -50,10 +54,67 @@ class HoldTokens:
                 token.undeclare()
 
 
+class _Publisher:
+    """A run's frames on the bus, sent only while the key has a subscriber."""
+
+    def __init__(self, publisher: zenoh.Publisher) -> None:
+        self.publisher = publisher
+
+    def wanted(self) -> bool:
+        # zenoh 1.10 returns a MatchingStatus here, though its stubs say bool.
+        status = self.publisher.matching_status
+        return bool(getattr(status, "matching", status))
+
+    def send(self, frame: WorldFrame) -> None:
+        self.publisher.put(frame.model_dump_json(), encoding=encoding_for(FRAME_TYPE))
+
+
+class FramePublishers:
+    """A publisher of world frames per run this process holds (declared on a session)."""
+
+    def __init__(self, namespace: str) -> None:
+        self._ns = namespace
+        self._session: zenoh.Session | None = None
+        self._publishers: dict[str, _Publisher] = {}
+        self._lock = threading.Lock()
+
+    def bind(self, session: zenoh.Session) -> None:
+        self._session = session
+
+    def sink(self, run_id: str) -> FrameSink | None:
+        if self._session is None:
+            return None
+        sink = _Publisher(self._session.declare_publisher(world_key(self._ns, run_id)))
+        with self._lock:
+            old = self._publishers.pop(run_id, None)
+            self._publishers[run_id] = sink
+        if old is not None:
+            with contextlib.suppress(Exception):
+                old.publisher.undeclare()
+        return sink
+
+    def release(self, run_id: str) -> None:
+        with self._lock:
+            sink = self._publishers.pop(run_id, None)
+        if sink is not None:
+            with contextlib.suppress(Exception):  # gone with a closed session
+                sink.publisher.undeclare()
+
+
 def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS) -> None:
     inst = instance or default_instance("simulator")
     holds = HoldTokens(config.namespace, inst)
-    sim = Simulator(on_hold=holds.hold, on_release=holds.release)
+    frames = FramePublishers(config.namespace)
+
+    def bind(session: zenoh.Session) -> None:
+        holds.bind(session)
+        frames.bind(session)
+
+    def release(run_id: str) -> None:
+        holds.release(run_id)
+        frames.release(run_id)
+
+    sim = Simulator(on_hold=holds.hold, on_release=release, frame_sink=frames.sink)
     stop = threading.Event()
 
     def reap() -> None:
@@ -70,7 +131,7 @@ def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS)
     }
     try:
         run_service(
-            "simulator", config, handlers, inst, workers, on_session=holds.bind  # type: ignore[arg-type]
+            "simulator", config, handlers, inst, workers, on_session=bind  # type: ignore[arg-type]
         )
     finally:
         stop.set()

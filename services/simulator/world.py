@@ -31,6 +31,7 @@ from services.simulator.bodies import (
     load_robot,
     set_contact,
 )
+from services.simulator.frame_feed import FrameFeed
 from services.simulator.gripper import Gripper
 from services.simulator.perception import Perception
 from services.simulator.perturbations import GRASP_FAILURE, Perturber
@@ -67,6 +68,8 @@ class SimWorld(Perception):
         self._lying: set[str] = set()
         self._roll_check_every = max(1, round(physics.roll_check_s / physics.dt))
         self._closed = False
+        # Frames for viewers, attached once the world is built (frame_feed.py).
+        self.feed: FrameFeed | None = None
         self._p = BulletClient(connection_mode=pybullet.DIRECT)
         try:
             self._build()
@@ -130,6 +133,8 @@ class SimWorld(Perception):
         self._steps += 1
         if self._steps % self._roll_check_every == 0:
             self._update_rolling()
+        if self.feed is not None:
+            self.feed.tick(self, self._steps)
         if self._pace is not None:
             began, first = self._pace
             ahead = began + (self._steps - first) * self.physics.dt - time.monotonic()

@@ -5,10 +5,11 @@ from __future__ import annotations
 import threading
 import time
 
+import numpy as np
 import pytest
 import zenoh
 
-from proto.keys import METHODS, method
+from proto.keys import METHODS, method, world_key
 from proto.messages import (
     Action,
     ActionGeometry,
@@ -25,6 +26,7 @@ from proto.messages import (
     RunRef,
     Trajectory,
     WorldCreated,
+    WorldFrame,
     WorldState,
 )
 from proto.runs import RunHistoryRequest, RunRequest, StartRun
@@ -201,3 +203,39 @@ def test_simulator_answers_one_world_while_others_execute(spawn: Spawn, client: 
         t.join()
     assert obs.sim_time_s < long_hold.duration and len(obs.objects) == len(SCENE.objects)
     assert finished_before_observe == [] and sorted(done) == ["w1", "w2"]
+
+
+def test_the_simulator_puts_world_frames_of_a_watched_run(
+    spawn: Spawn, client: Client, bus: tuple[BusConfig, zenoh.Session]
+) -> None:
+    """An execute watched on `run/<id>/world` sends frames about every 0.1 s of robot
+    time, in order, with the arm's joints and every object in each."""
+    config, session = bus
+    spawn("simulator")
+    hold = Trajectory(t=[0.0, 2.0], q=[HOME, HOME])
+    frames: list[WorldFrame] = []
+
+    def execute(run_id: str) -> None:
+        client.call("simulator", "create", CreateWorld(run_id=run_id, scene=SCENE), WorldCreated)
+        req = ExecuteRequest(
+            run_id=run_id, action=Action(name="pick", args=["object_2", "table"]),
+            object_id="object_2", gripper="open", approach=hold, engage=HOLD, retreat=HOLD,
+        )
+        client.call("simulator", "execute", req, ExecuteReply)
+
+    sub = session.declare_subscriber(
+        world_key(config.namespace, "*"),
+        lambda s: frames.append(WorldFrame.model_validate_json(s.payload.to_bytes())),
+    )
+    try:
+        time.sleep(0.5)  # the subscription reaches the simulator's publisher
+        execute("watched")
+        time.sleep(0.5)
+    finally:
+        sub.undeclare()
+    assert frames and {f.run_id for f in frames} == {"watched"}
+    assert [f.seq for f in frames] == list(range(len(frames)))
+    steps = np.diff([f.sim_time_s for f in frames])
+    assert np.allclose(steps, 0.1, atol=0.01) and len(frames) >= 15  # >= 1.5 s of 2 s
+    assert all(len(f.q) == len(HOME) and set(f.objects) == {o.id for o in SCENE.objects}
+               for f in frames)

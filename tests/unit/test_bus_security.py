@@ -20,7 +20,7 @@ import pytest
 import zenoh
 
 from clients.local import free_port
-from proto.keys import PRINCIPALS, events_key, method
+from proto.keys import PRINCIPALS, events_key, method, world_key
 from proto.messages import (
     Ack,
     CreateWorld,
@@ -30,6 +30,7 @@ from proto.messages import (
     Observation,
     RunRef,
     WorldCreated,
+    WorldFrame,
 )
 from proto.runs import RunAccepted, RunEvent, RunRequest, StartRun
 from services.common.bus import Client, Handler, ServiceError, encoding_for, serve
@@ -398,3 +399,36 @@ def test_secured_config_round_trips_through_env_and_secrets_folder(secrets_dir: 
     on = router_config(router).get_json("access_control/enabled")
     off = router_config(replace(router, access_control=False)).get_json("access_control/enabled")
     assert (on, off) == ("true", "false")
+
+
+def test_only_the_simulator_puts_world_frames(secure: SecureBus) -> None:
+    """A viewer draws what arrives on `run/<id>/world`: an executive's or a cli's
+    forged frame is dropped by the router, the simulator's arrives."""
+    ns = secure.namespace
+    got: list[str] = []
+    genuine = threading.Event()
+
+    def on_sample(s: zenoh.Sample) -> None:
+        frame = WorldFrame.model_validate_json(s.payload.to_bytes())
+        got.append(frame.run_id)
+        if frame.run_id == "genuine":
+            genuine.set()
+
+    def put(session: zenoh.Session, run_id: str) -> None:
+        frame = WorldFrame(run_id=run_id, seq=0, q=[0.0])
+        payload = frame.model_dump_json()
+        session.put(world_key(ns, run_id), payload, encoding=encoding_for(WorldFrame))
+
+    with open_session(secure.login("gateway")) as gw:
+        sub = gw.declare_subscriber(world_key(ns, "*"), on_sample)
+        time.sleep(0.5)  # let the subscription reach the router
+        for forger in ("executive", "cli"):
+            with open_session(secure.login(forger)) as s:
+                put(s, f"forged{forger[:3]}")
+                time.sleep(0.2)
+        with open_session(secure.login("simulator")) as sim:
+            put(sim, "genuine")
+            assert genuine.wait(5), "the simulator's frame did not arrive"
+        time.sleep(1.0)
+        sub.undeclare()
+    assert got == ["genuine"]

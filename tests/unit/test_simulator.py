@@ -22,6 +22,7 @@ from proto.messages import (
     Observation,
     RunRef,
     Trajectory,
+    WorldFrame,
 )
 from proto.scene import Cylinder, Goal, MovableObject, Pose, Scene
 from services.common.robots import PANDA
@@ -529,3 +530,41 @@ def test_a_lying_cylinder_pushed_stops_rolling_on_the_table() -> None:
         assert at[1] > -0.05 and at[2] > 0.0  # still on the table, near where it lay
     finally:
         world.close()
+
+
+class ListSink:
+    def __init__(self, watching: bool = True) -> None:
+        self.watching = watching
+        self.frames: list[WorldFrame] = []
+
+    def wanted(self) -> bool:
+        return self.watching
+
+    def send(self, frame: WorldFrame) -> None:
+        self.frames.append(frame)
+
+
+def test_frames_are_taken_only_while_wanted_and_change_nothing() -> None:
+    """A watched world sends a frame every 0.1 s of robot time, the last one as the
+    world ends; an unwatched one sends nothing; both end where an unfed world ends."""
+    scene = load_scene("clutter_table/15/problem_0")
+    low = np.array([0.0, 0.22, 0.0, -2.54, 0.0, 3.28, 0.785])
+    sweep = smooth([HOME, low, low + [0.5, 0, 0, 0, 0, 0, 0]], speed=1.5)
+    sinks = {"watched": ListSink(), "unwatched": ListSink(watching=False), "plain": None}
+    sim = Simulator(frame_sink=lambda run_id: sinks[run_id])
+    try:
+        for run in sinks:
+            sim.create(CreateWorld(run_id=run, scene=scene))
+            sim.execute(request(run, "close", approach=sweep, object_id="object_0"))
+        seen = {run: sim.observe(RunRef(run_id=run)) for run in sinks}
+    finally:
+        sim.close()
+    assert seen["watched"] == seen["plain"] == seen["unwatched"]
+    frames = sinks["watched"].frames  # type: ignore[union-attr]
+    assert len(frames) >= 10 and [f.seq for f in frames] == list(range(len(frames)))
+    assert np.allclose(np.diff([f.sim_time_s for f in frames]), 0.1, atol=1e-6)
+    last = frames[-1]
+    assert seen["watched"].sim_time_s - last.sim_time_s < 0.1 + 1e-6
+    assert np.allclose(last.q, seen["watched"].q, atol=0.05)
+    assert set(last.objects) == set(seen["watched"].objects)
+    assert sinks["unwatched"].frames == []  # type: ignore[union-attr]
