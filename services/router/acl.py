@@ -1,8 +1,8 @@
 """The router's access control, built from the key registry (proto.keys) for one namespace.
 
 Who may do what is written down once, in proto.keys (PRINCIPALS, METHODS' callers,
-EVENT_PUBLISHERS, EVENT_SUBSCRIBERS, RUN_CLIENTS); this module only translates it into
-Zenoh's `access_control` config. Everything not allowed here is denied.
+the publishers and subscribers of events and frames, RUN_CLIENTS); this module only
+translates it into Zenoh's `access_control` config. Everything not allowed here is denied.
 
 Flows are seen from the router: `ingress` is what a principal sends in, `egress` what
 the router hands out to it. A message crosses two faces, so it needs both: a query
@@ -84,6 +84,13 @@ class _Rules:
         )
 
 
+# The put-only keys: (rule name, key under the namespace, who puts, who subscribes).
+TOPICS = (
+    ("events", "run/*/events", EVENT_PUBLISHERS, EVENT_SUBSCRIBERS),
+    ("frames", "run/*/world", FRAME_PUBLISHERS, FRAME_SUBSCRIBERS),
+)
+
+
 def _service_of(principal: str) -> str | None:
     return principal if principal in SERVICES else None
 
@@ -109,20 +116,14 @@ def rules_for(namespace: str, principal: str) -> list[dict[str, Any]]:
     ]
     r.allow("call", "ingress", ["query"], called)
     r.allow("call", "egress", ["reply", "declare_queryable"], called)
-    events = [f"{ns}/run/*/events"]
-    if principal in EVENT_PUBLISHERS:
-        r.allow("publish", "ingress", ["put"], events)
-        r.allow("publish", "egress", ["declare_subscriber"], events)
-    if principal in EVENT_SUBSCRIBERS:
-        r.allow("subscribe", "ingress", ["declare_subscriber"], events)
-        r.allow("subscribe", "egress", ["put"], events)
-    frames = [f"{ns}/run/*/world"]
-    if principal in FRAME_PUBLISHERS:
-        r.allow("publish-frames", "ingress", ["put"], frames)
-        r.allow("publish-frames", "egress", ["declare_subscriber"], frames)
-    if principal in FRAME_SUBSCRIBERS:
-        r.allow("watch-frames", "ingress", ["declare_subscriber"], frames)
-        r.allow("watch-frames", "egress", ["put"], frames)
+    for name, pattern, publishers, subscribers in TOPICS:
+        keys = [f"{ns}/{pattern}"]
+        if principal in publishers:
+            r.allow(f"publish-{name}", "ingress", ["put"], keys)
+            r.allow(f"publish-{name}", "egress", ["declare_subscriber"], keys)
+        if principal in subscribers:
+            r.allow(f"subscribe-{name}", "ingress", ["declare_subscriber"], keys)
+            r.allow(f"subscribe-{name}", "egress", ["put"], keys)
     if principal in observers():
         watched = [f"{ns}/alive/**", f"{ns}/hold/**"]
         r.allow(
