@@ -18,15 +18,17 @@ from rich.table import Table
 from rich.text import Text
 
 from clients.progress import progress_line
-from proto.runs import RunEvent
+from proto.runs import SPLIT_FIELDS, RunEvent
 
 # The time split's parts (task planning, reasoning, motion planning, robot time) in
 # the order drawn, with their short names (an 80-column line) and colours.
-SPLIT = (
-    ("task_planning_s", "task", "magenta"),
-    ("reasoning_s", "reasoning", "cyan"),
-    ("motion_planning_s", "motion", "yellow"),
-    ("execution_s", "robot", "green"),
+SPLIT = tuple(
+    zip(
+        SPLIT_FIELDS,
+        ("task", "reasoning", "motion", "robot"),
+        ("magenta", "cyan", "yellow", "green"),
+        strict=True,
+    )
 )
 BAR_WIDTH = 40
 
@@ -64,8 +66,7 @@ class RunView:
         elif ev.kind == "run_finished":
             result = ev.final_result()
             self.status = result.status
-            t = result.timing
-            self.spent = {k: float(getattr(t, k)) for k, _, _ in SPLIT}
+            self.spent = result.timing.split()
 
     def render(self) -> Table:
         grid = Table.grid(padding=(0, 1))

@@ -31,14 +31,19 @@ def add_run_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--baseline", action="store_true", help="plan everything first, then execute")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--time-limit", type=float, default=600.0, help="seconds (default 600)")
-    p.add_argument("--move-prob", type=float, help="chance an object moves after each action")
-    p.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
-    p.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
+    add_condition_flags(p)
     p.add_argument(
         "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES, default="last_resort",
         help="beyond the paper: steep grasps of a cylinder's top when every side grasp is "
         "blocked; as a last resort (default: when the run would fail otherwise), always or never",
     )
+
+
+def add_condition_flags(p: argparse.ArgumentParser) -> None:
+    """The perturbations and the execution modes, the same for one run and for a grid."""
+    p.add_argument("--move-prob", type=float, help="chance an object moves after each action")
+    p.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
+    p.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
     p.add_argument(
         "--realtime", action="store_true",
         help="execute at the robot's own speed, so wall time is what a real cell would see",

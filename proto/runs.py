@@ -110,6 +110,14 @@ class Timing(Message):
     def planning_s(self) -> float:
         return self.task_planning_s + self.reasoning_s + self.motion_planning_s
 
+    def split(self) -> dict[str, float]:
+        """Where the run's time went so far: the `SPLIT_FIELDS`, by name."""
+        return {k: float(getattr(self, k)) for k in SPLIT_FIELDS}
+
+
+# The time split a follower draws (every event carries it as `data.spent`).
+SPLIT_FIELDS = ("task_planning_s", "reasoning_s", "motion_planning_s", "execution_s")
+
 
 RunStatus = Literal["queued", "running", "succeeded", "failed", "cancelled"]
 

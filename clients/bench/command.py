@@ -36,6 +36,7 @@ from clients.bench.runner import (
     run_trials,
 )
 from clients.rest_client import RestError, api_key, checked_url
+from clients.run_flags import add_condition_flags
 from clients.supervisor import Interrupted, stop_on_signals
 from proto.messages import GRASPS_FROM_ABOVE_CHOICES
 from services.common.scenarios import ScenarioError
@@ -81,21 +82,11 @@ def run_parser() -> argparse.ArgumentParser:
         "--trials", type=int, default=1, help="seeds per cell in changing scenes (default 1)"
     )
     ap.add_argument("--seed", type=int, default=0, help="seed of trial 0 (trial t: seed+t)")
-    ap.add_argument("--move-prob", type=float, help="chance an object moves after each action")
-    ap.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
-    ap.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
+    add_condition_flags(ap)
     ap.add_argument(
         "--grasps-from-above", choices=GRASPS_FROM_ABOVE_CHOICES,
         help="when grasps beyond the paper's are used (default: the request's, last_resort); "
         "best in an --out of its own",
-    )
-    ap.add_argument(
-        "--realtime", action="store_true",
-        help="execute at the robot's own speed (honest wall and idle times)",
-    )
-    ap.add_argument(
-        "--speculate", action="store_true",
-        help="check the next window and plan its motion while the robot moves",
     )
     ap.add_argument(
         "--time-limit",

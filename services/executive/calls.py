@@ -34,16 +34,7 @@ class Calls(RunState):
 
     def emit(self, kind: EventKind, message: str, **data: Any) -> None:
         # The time split so far rides on every event, so a follower draws it live.
-        t = self.timing
-        data.setdefault(
-            "spent",
-            {
-                "task_planning_s": t.task_planning_s,
-                "reasoning_s": t.reasoning_s,
-                "motion_planning_s": t.motion_planning_s,
-                "execution_s": t.execution_s,
-            },
-        )
+        data.setdefault("spent", self.timing.split())
         self._emit(kind, message, self.iteration, data)
 
     @contextmanager

@@ -18,15 +18,14 @@ import numpy.typing as npt
 import pinocchio as pin
 
 from proto.messages import HeldObject, WorldState
-from proto.scene import Box, Cylinder, MovableObject, Pose
+from proto.scene import MovableObject, Pose
+from services.geometry.collision_model import SELF as SELF
+from services.geometry.collision_model import build_geometry
 from services.geometry.robot import FloatArray, RobotModel
-from services.geometry.shapes import HandPart, bounding_sphere, exact_shape, holding_width, inflated
+from services.geometry.shapes import HandPart, bounding_sphere, holding_width
 from services.geometry.transforms import pose_to_se3
 
 SAFETY_MARGIN = 0.005
-# Penetration (m) `CollisionWorld.tool_collisions` overlooks; well inside the margin.
-HAND_CHECK_SLACK = 0.002
-SELF = "self"
 
 
 def _frozen(ids: Collection[str]) -> frozenset[str]:
@@ -286,78 +285,15 @@ class CollisionWorld:
 
     def _build(self) -> None:
         robot = self._robot
-        gm = pin.GeometryModel()
-        for go in robot.collision_model.geometryObjects:
-            gm.addGeometryObject(pin.GeometryObject(go))
-        n_robot = len(robot.collision_model.geometryObjects)
-        labels: list[str] = []
-        for pair in robot.collision_model.collisionPairs:
-            gm.addCollisionPair(pin.CollisionPair(pair.first, pair.second))
-            labels.append(SELF)
-
-        tool = robot.model.frames[robot.tool_frame_id]
-        self._tool_mount: pin.SE3 = tool.placement
-        hand_joints = {int(tool.parentJoint)} | {
-            int(robot.model.getJointId(j)) for j in robot.facts.finger_joints
-        }
-        self._hand_joints = hand_joints
-        self._held_geom = -1
-        held = self._held
-        if held is not None:
-            shape = self._objects[held.object_id].geometry
-            self._held_geom = gm.addGeometryObject(
-                pin.GeometryObject(
-                    f"held:{held.object_id}",
-                    int(tool.parentJoint),
-                    robot.tool_frame_id,
-                    self._tool_mount * pose_to_se3(held.grasp),
-                    exact_shape(shape),
-                )
-            )
-            # The hand and fingers touch what they hold by design; the rest of the arm
-            # must not.
-            for i, go in enumerate(robot.collision_model.geometryObjects):
-                if int(go.parentJoint) not in hand_joints:
-                    gm.addCollisionPair(pin.CollisionPair(i, self._held_geom))
-                    labels.append(SELF)
-
-        self._obstacle_geom: dict[str, int] = {}
-        moving = [
-            i for i, go in enumerate(robot.collision_model.geometryObjects) if go.parentJoint != 0
-        ]
-        fixed = [i for i in range(n_robot) if i not in moving]
-        if self._held_geom >= 0:
-            moving.append(self._held_geom)
-        obstacles: list[tuple[str, pin.SE3, coal.CollisionGeometry, bool]] = []
-        for s in self._surfaces.values():
-            obstacles.append((s.id, pose_to_se3(s.pose), inflated(Box(size=s.size), self._margin),
-                              True))
-        for o in self._objects.values():
-            if held is not None and o.id == held.object_id:
-                continue
-            obstacles.append((o.id, pose_to_se3(self._poses[o.id]),
-                              inflated(o.geometry, self._margin), False))
-        # The same obstacles HAND_CHECK_SLACK smaller, for `tool_collisions`: a contact
-        # that shallow is left to `collisions` to decide (right at the margin GJK's
-        # answer depends on its starting guess), so the quick check never turns down
-        # what the full one lets through.
-        self._slack_shape: dict[int, coal.CollisionGeometry] = {}
-        slack = self._margin - HAND_CHECK_SLACK
-        for oid, pose, geometry, is_surface in obstacles:
-            gid = gm.addGeometryObject(
-                pin.GeometryObject(f"obstacle:{oid}", 0, 0, self._base_inv * pose, geometry)
-            )
-            exact: Box | Cylinder = (
-                Box(size=self._surfaces[oid].size) if is_surface else self._objects[oid].geometry
-            )
-            self._slack_shape[gid] = inflated(exact, max(slack, 0.0))
-            self._obstacle_geom[oid] = gid
-            # Links fixed to the world cannot change their contact with a support (the
-            # robot is mounted on the table); against objects they still count.
-            for i in moving + ([] if is_surface else fixed):
-                gm.addCollisionPair(pin.CollisionPair(i, gid))
-                labels.append(oid)
-
+        b = build_geometry(
+            robot, self._surfaces, self._objects, self._poses, self._held, self._margin,
+            self._base_inv,
+        )
+        gm, labels = b.model, b.labels
+        self._tool_mount, self._hand_joints = b.tool_mount, b.hand_joints
+        self._held_geom, self._obstacle_geom, self._slack_shape = (
+            b.held_geom, b.obstacle_geom, b.slack_shape,
+        )
         self._gmodel = gm
         self._gdata = gm.createData()
         self._obstacle_ids = list(self._obstacle_geom)
@@ -386,7 +322,7 @@ class CollisionWorld:
         )
         self._collector = pin.CollisionCallBackCollect(self._gmodel, self._gdata)
         self._filters: tuple[frozenset[str], frozenset[str]] = (frozenset(), frozenset())
-        self._finger = self._finger_for(held)
+        self._finger = self._finger_for(self._held)
 
     def _set_filters(self, ignore: Collection[str], held_may_touch: Collection[str]) -> None:
         wanted = (_frozen(ignore), _frozen(held_may_touch))

@@ -24,36 +24,6 @@ REAP_INTERVAL_S = 30.0
 WORKERS = RegistryLimits().max_worlds
 
 
-class HoldTokens:
-    """Liveliness tokens of the runs this process holds (declared on a bus session)."""
-
-    def __init__(self, namespace: str, instance: str) -> None:
-        self._ns, self._instance = namespace, instance
-        self._session: zenoh.Session | None = None
-        self._tokens: dict[str, zenoh.LivelinessToken] = {}
-        self._lock = threading.Lock()
-
-    def bind(self, session: zenoh.Session) -> None:
-        self._session = session
-
-    def hold(self, run_id: str) -> None:
-        if self._session is None:
-            return
-        token = self._session.liveliness().declare_token(
-            hold_key(self._ns, "simulator", self._instance, run_id)
-        )
-        with self._lock:
-            self._tokens[run_id] = token
-
-    def release(self, run_id: str) -> None:
-        with self._lock:
-            token = self._tokens.pop(run_id, None)
-        if token is not None:
-            # At shutdown the session may be closed already; the token went with it.
-            with contextlib.suppress(Exception):
-                token.undeclare()
-
-
 class _Publisher:
     """A run's frames on the bus, sent only while the key has a subscriber."""
 
@@ -69,52 +39,56 @@ class _Publisher:
         self.publisher.put(frame.model_dump_json(), encoding=encoding_for(FRAME_TYPE))
 
 
-class FramePublishers:
-    """A publisher of world frames per run this process holds (declared on a session)."""
+class RunPresence:
+    """What this process declares on the bus per run it holds: the hold token, and the
+    publisher of the run's world frames (both made on the session once it is bound)."""
 
-    def __init__(self, namespace: str) -> None:
-        self._ns = namespace
+    def __init__(self, namespace: str, instance: str) -> None:
+        self._ns, self._instance = namespace, instance
         self._session: zenoh.Session | None = None
-        self._publishers: dict[str, _Publisher] = {}
+        self._tokens: dict[str, zenoh.LivelinessToken] = {}
+        self._publishers: dict[str, zenoh.Publisher] = {}
         self._lock = threading.Lock()
 
     def bind(self, session: zenoh.Session) -> None:
         self._session = session
 
+    def hold(self, run_id: str) -> None:
+        if self._session is not None:
+            key = hold_key(self._ns, "simulator", self._instance, run_id)
+            token = self._session.liveliness().declare_token(key)
+            with self._lock:
+                self._tokens[run_id] = token
+
     def sink(self, run_id: str) -> FrameSink | None:
+        """The frame sink of a run's world; a world made again (a retried create) gets
+        the run's publisher back."""
         if self._session is None:
             return None
-        sink = _Publisher(self._session.declare_publisher(world_key(self._ns, run_id)))
         with self._lock:
-            old = self._publishers.pop(run_id, None)
-            self._publishers[run_id] = sink
-        if old is not None:
-            with contextlib.suppress(Exception):
-                old.publisher.undeclare()
-        return sink
+            publisher = self._publishers.get(run_id)
+            if publisher is None:
+                publisher = self._session.declare_publisher(world_key(self._ns, run_id))
+                self._publishers[run_id] = publisher
+        return _Publisher(publisher)
 
     def release(self, run_id: str) -> None:
         with self._lock:
-            sink = self._publishers.pop(run_id, None)
-        if sink is not None:
-            with contextlib.suppress(Exception):  # gone with a closed session
-                sink.publisher.undeclare()
+            token = self._tokens.pop(run_id, None)
+            publisher = self._publishers.pop(run_id, None)
+        # At shutdown the session may be closed already; these went with it.
+        with contextlib.suppress(Exception):
+            if token is not None:
+                token.undeclare()
+        with contextlib.suppress(Exception):
+            if publisher is not None:
+                publisher.undeclare()
 
 
 def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS) -> None:
     inst = instance or default_instance("simulator")
-    holds = HoldTokens(config.namespace, inst)
-    frames = FramePublishers(config.namespace)
-
-    def bind(session: zenoh.Session) -> None:
-        holds.bind(session)
-        frames.bind(session)
-
-    def release(run_id: str) -> None:
-        holds.release(run_id)
-        frames.release(run_id)
-
-    sim = Simulator(on_hold=holds.hold, on_release=release, frame_sink=frames.sink)
+    presence = RunPresence(config.namespace, inst)
+    sim = Simulator(on_hold=presence.hold, on_release=presence.release, frame_sink=presence.sink)
     stop = threading.Event()
 
     def reap() -> None:
@@ -131,7 +105,7 @@ def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS)
     }
     try:
         run_service(
-            "simulator", config, handlers, inst, workers, on_session=bind  # type: ignore[arg-type]
+            "simulator", config, handlers, inst, workers, on_session=presence.bind  # type: ignore[arg-type]
         )
     finally:
         stop.set()
