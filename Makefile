@@ -3,7 +3,7 @@ PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: setup demo test lint unit serve schemas clean images up secrets results
+.PHONY: setup demo test lint unit serve schemas clean images up secrets results browser
 
 $(BIN)/rhtamp: pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -24,8 +24,12 @@ lint: setup
 	$(BIN)/mypy proto services clients
 	$(BIN)/pytest -q -p no:cacheprovider tests/unit/test_layering.py
 
-test: lint
+test: lint browser
 	$(BIN)/pytest
+
+# Debian's chromium, for the browser tests (Playwright drives it; no browser download).
+browser:
+	@command -v chromium >/dev/null || { apt-get update -qq && apt-get install -y -qq chromium >/dev/null; }
 
 # A result set of docs/results/plan.yaml (all of them without SET), resumable.
 results: setup

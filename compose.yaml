@@ -103,6 +103,10 @@ services:
       RHTAMP_DB: /data/gateway.sqlite3
       # `name:key` lines; `make secrets` starts it with an `admin` key.
       RHTAMP_API_KEYS_FILE: /run/secrets/rhtamp/api-keys
+      # The console embeds the viewer at the address the browser reaches it on; the
+      # gateway signs links to it with the secret the viewer checks them with.
+      RHTAMP_VIEWER_URL: http://localhost:${RHTAMP_VIEWER_PORT:-8080}
+      RHTAMP_VIEW_SECRET_FILE: /run/secrets/rhtamp/view-secret
     ports:
       - "${RHTAMP_PORT:-8000}:8000"
     volumes:
@@ -111,6 +115,20 @@ services:
     healthcheck:
       <<: *health
       test: ["CMD", "python", "-m", "services.common.healthcheck", "gateway"]
+
+  viewer:
+    <<: *service
+    command: ["python", "-m", "services.viewer", "--host", "0.0.0.0", "--port", "8080"]
+    environment:
+      <<: *bus
+      RHTAMP_VIEW_SECRET_FILE: /run/secrets/rhtamp/view-secret
+    ports:
+      - "${RHTAMP_VIEWER_PORT:-8080}:8080"
+    volumes:
+      - ./.secrets/viewer:/run/secrets/rhtamp:ro
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "-m", "services.common.healthcheck", "viewer"]
 
 volumes:
   gateway-data:

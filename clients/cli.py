@@ -127,13 +127,15 @@ def _cmd_serve(args: argparse.Namespace) -> int:
                 notify=say,
                 secure=not args.plain_bus,
                 api_keys_file=keys_file,
+                viewer_port=args.viewer_port or None,
             ) as stack,
             open_session(stack.bus) as session,
         ):
             stack.wait_ready(Client(session, stack.namespace))
             keys = f"; API keys in {keys_file}" if keys_file else ""
+            viewer = f", 3D viewer on port {args.viewer_port}" if args.viewer_port else ""
             print(
-                f"rhtamp serving: http://127.0.0.1:{args.port}  (logs in {stack.log_dir}"
+                f"rhtamp serving: http://127.0.0.1:{args.port}{viewer}  (logs in {stack.log_dir}"
                 f"{keys}); Ctrl-C stops",
                 flush=True,
             )
@@ -169,6 +171,10 @@ def main(argv: list[str] | None = None) -> int:
     v.add_argument("--port", type=int, default=8000)
     v.add_argument("--database", default=str(Path(".cache") / "gateway.sqlite3"))
     v.add_argument("--namespace", default="rhtamp")
+    v.add_argument(
+        "--viewer-port", type=int, default=8080,
+        help="the 3D viewer's port, which the console embeds (0: no viewer)",
+    )
     v.add_argument(
         "--api-keys-file",
         default=str(Path(".cache") / "api-keys"),

@@ -19,10 +19,11 @@ from pathlib import Path
 from types import TracebackType
 
 from clients.supervisor import Supervisor
-from proto.keys import SERVICES
+from proto.keys import SERVICES, VIEWER
 from services.common.bus import Client
 from services.common.bus_secrets import ROUTER, ensure_secrets
 from services.common.config import BusConfig
+from services.common.view_tokens import VIEW_SECRET_FILE
 
 WORKER_SERVICES = SERVICES  # task_planner, reasoner, motion_planner, simulator, executive
 
@@ -53,6 +54,7 @@ class LocalStack:
         notify: Callable[[str], None] | None = None,
         secure: bool = True,
         api_keys_file: str | None = None,
+        viewer_port: int | None = None,
     ) -> None:
         self.namespace = namespace or f"rhtamp-{uuid.uuid4().hex[:8]}"
         self.router_port = router_port or free_port()
@@ -70,6 +72,8 @@ class LocalStack:
         self.log_dir = log_dir or Path(".cache") / "logs" / self.namespace
         self.secure = secure
         self.api_keys_file = api_keys_file
+        # The 3D viewer runs beside the gateway when given a port.
+        self.viewer_port = viewer_port
         self._supervisor = Supervisor(restart=restart, notify=notify)
 
     @property
@@ -147,12 +151,26 @@ class LocalStack:
                     env["RHTAMP_DB"] = self.database
                 if self.api_keys_file:
                     env["RHTAMP_API_KEYS_FILE"] = self.api_keys_file
+                if self.viewer_port is not None:
+                    env["RHTAMP_VIEWER_URL"] = f"http://127.0.0.1:{self.viewer_port}"
+                    env["RHTAMP_VIEW_SECRET_FILE"] = self._view_secret("gateway")
                 self._spawn("gateway", ["services.gateway", "--port", str(self.gateway_port)], env)
+                if self.viewer_port is not None:
+                    viewer = self.config_for(VIEWER).env()
+                    viewer["RHTAMP_VIEW_SECRET_FILE"] = self._view_secret(VIEWER)
+                    viewer["RHTAMP_INSTANCE"] = "viewer-local"
+                    self._spawn(
+                        "viewer", ["services.viewer", "--port", str(self.viewer_port)], viewer
+                    )
         except BaseException:
             # A signal or a failed start half-way: what did start is not left behind.
             self.__exit__(*sys.exc_info())
             raise
         return self
+
+    def _view_secret(self, principal: str) -> str:
+        """The view-link secret file of `principal` (made with the bus's secrets)."""
+        return str(ensure_secrets(self.secrets_dir) / principal / VIEW_SECRET_FILE)
 
     def wait_ready(self, client: Client, timeout_s: float = 60.0) -> None:
         deadline = time.monotonic() + timeout_s

@@ -36,23 +36,29 @@ from proto.messages import (
     RunRef,
     WorldCreated,
     WorldFrame,
+    WorldScene,
 )
 from proto.runs import RunAccepted, RunEvent, RunHistory, RunHistoryRequest, StartRun
 
 SCHEMA_PREFIX = "rhtamp.v1"
 SERVICES = ("task_planner", "reasoner", "motion_planner", "simulator", "executive")
-# Who logs in to the bus: every service as itself, the gateway, and `cli` (the local
-# clients of `rhtamp solve` and `rhtamp bench`). The router's access control is built
-# from the tables below, so a method's callers are written down once, here.
-PRINCIPALS = (*SERVICES, "gateway", "cli")
+# The 3D viewer: not a worker (nothing calls it over the bus; browsers reach it on its
+# own port), but a principal that watches runs.
+VIEWER = "viewer"
+# Who logs in to the bus: every service as itself, the viewer, the gateway, and `cli`
+# (the local clients of `rhtamp solve` and `rhtamp bench`). The router's access control
+# is built from the tables below, so a method's callers are written down once, here.
+PRINCIPALS = (*SERVICES, VIEWER, "gateway", "cli")
 # Who starts and follows runs; the executive calls every worker and the simulator.
 RUN_CLIENTS = frozenset({"gateway", "cli"})
+# Who may follow a run without starting one: run clients and the viewer.
+RUN_WATCHERS = RUN_CLIENTS | {VIEWER}
 # Only the executive publishes run events; only run clients receive them.
 EVENT_PUBLISHERS = frozenset({"executive"})
 EVENT_SUBSCRIBERS = RUN_CLIENTS
-# Only the simulator publishes a run's world frames; run clients (and viewers) watch.
+# Only the simulator publishes a run's world frames; run clients and the viewer watch.
 FRAME_PUBLISHERS = frozenset({"simulator"})
-FRAME_SUBSCRIBERS = RUN_CLIENTS
+FRAME_SUBSCRIBERS = RUN_WATCHERS
 
 
 @dataclass(frozen=True)
@@ -97,6 +103,8 @@ METHODS: dict[str, dict[str, Method]] = {
         "execute": Method("simulator", "execute", ExecuteRequest, ExecuteReply, 120.0),
         "observe": Method("simulator", "observe", RunRef, Observation, 10.0),
         "destroy": Method("simulator", "destroy", RunRef, Ack, 10.0),
+        # What a viewer that joins mid-run draws before the frames move it.
+        "scene": Method("simulator", "scene", RunRef, WorldScene, 10.0, RUN_WATCHERS),
     },
     "executive": {
         "ping": _ping("executive"),
@@ -104,7 +112,7 @@ METHODS: dict[str, dict[str, Method]] = {
         "cancel": Method("executive", "cancel", RunRef, Ack, 10.0, RUN_CLIENTS),
         # The executive's own record of a run's events: the truth a client stores.
         "history": Method(
-            "executive", "history", RunHistoryRequest, RunHistory, 10.0, RUN_CLIENTS
+            "executive", "history", RunHistoryRequest, RunHistory, 10.0, RUN_WATCHERS
         ),
     },
 }

@@ -244,6 +244,13 @@ class WorldFrame(Message):
     objects: dict[str, Pose] = {}
 
 
+class WorldScene(Message):
+    """The scene a run's world was built from, for a viewer that joins mid-run."""
+
+    run_id: RunId
+    scene: Scene
+
+
 class Observation(Message):
     objects: dict[str, Pose]
     q: list[float]

@@ -10,6 +10,7 @@ mount each service's folder alone, read-only:
   DIR/router/{cert.pem,key.pem,ca.pem,users.txt,user,password}
   DIR/<principal>/{ca.pem,user,password}      one per principal of proto.keys.PRINCIPALS
   DIR/gateway/api-keys                        the REST API's keys (`admin:KEY` at first)
+  DIR/{gateway,viewer}/view-secret            signs and checks links to a run's 3D view
 
 `users.txt` holds the `user:password` lines of the router's
 `transport/auth/usrpwd/dictionary_file`. The router's own `user`/`password` let its
@@ -36,7 +37,8 @@ from cryptography.hazmat.primitives import hashes, serialization
 from cryptography.hazmat.primitives.asymmetric import ec
 from cryptography.x509.oid import ExtendedKeyUsageOID, NameOID
 
-from proto.keys import PRINCIPALS
+from proto.keys import PRINCIPALS, VIEWER
+from services.common.view_tokens import VIEW_SECRET_FILE, ensure_secret_file
 
 # The router logs in too (its container health check); it is not a principal of the
 # registry because the access control grants it nothing.
@@ -229,6 +231,9 @@ def ensure_secrets(out: str | Path, hosts: Sequence[str] = (), namespace: str = 
     router = root / ROUTER
     _ensure_router_cert(router, ca, ca_key, hosts)
     _ensure_api_keys(root / "gateway")
+    # The gateway signs view links and the viewer checks them: one secret, two copies.
+    view = ensure_secret_file(root / "gateway" / VIEW_SECRET_FILE)
+    ensure_secret_file(root / VIEWER / VIEW_SECRET_FILE, view)
     users = "".join(lines).encode()
     users_path = router / "users.txt"
     if not users_path.exists() or users_path.read_bytes() != users:

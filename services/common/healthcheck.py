@@ -4,13 +4,15 @@ of SERVICE answers a ping over the bus (liveliness alone would not prove it serv
 For `router`: exit 0 if a client session reaches the router on this host, on the port
 and protocol it listens on, logged in with the router container's own credentials (a
 secured router refuses anonymous sessions; its ACL grants this login nothing). For
-`gateway`: exit 0 if its /healthz answers. Every check uses the container's own
-config (RHTAMP_SECRETS and friends), so it proves that login works too.
+`gateway`: exit 0 if its /healthz answers; for `viewer`, if its page is served. Every
+check uses the container's own config (RHTAMP_SECRETS and friends), so it proves that
+login works too.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import sys
 import time
 import urllib.request
@@ -46,6 +48,10 @@ def check(service: str, config: BusConfig, timeout_s: float = 3.0) -> str:
     if service == "gateway":
         with urllib.request.urlopen("http://127.0.0.1:8000/healthz", timeout=timeout_s) as r:
             return f"gateway: {json.load(r)['status']}"
+    if service == "viewer":
+        port = os.environ.get("RHTAMP_VIEWER_PORT", "8080")
+        with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=timeout_s) as r:
+            return f"viewer: HTTP {r.status}"
     if service == "router":
         with open_session(router_probe(config, timeout_s)) as session:
             deadline = time.monotonic() + timeout_s

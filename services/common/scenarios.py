@@ -74,3 +74,10 @@ def scene_for(request: RunRequest) -> Scene:
         perturbation = scene.perturbation.model_copy(update=overrides)
         scene = scene.model_copy(update={"perturbation": perturbation})
     return scene
+
+
+def scenario_names() -> list[str]:
+    """Every scenario's name under the root (`clutter_table/15/problem_0`), sorted."""
+    root = scenario_root()
+    names = (p.relative_to(root).with_suffix("").as_posix() for p in root.rglob("*.yaml"))
+    return sorted(n for n in names if not n.startswith("."))

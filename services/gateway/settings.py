@@ -5,6 +5,8 @@ Environment:
   RHTAMP_API_KEYS         comma-separated `name:key` pairs
   RHTAMP_API_KEYS_FILE    a file of `name:key` lines (# comments allowed)
   RHTAMP_MAX_QUEUED       submissions that may wait for an executive (default 64)
+  RHTAMP_VIEWER_URL       the 3D viewer as a browser reaches it (default http://localhost:8080)
+  RHTAMP_VIEW_SECRET_FILE the secret shared with the viewer, to sign links to a run's view
 The key named `admin` sees and cancels every run; any other key only its own.
 """
 
@@ -58,3 +60,15 @@ class GatewaySettings:
     queue_timeout_s: float = 3600.0
     # Patience of one call to an executive from the keeper.
     call_timeout_s: float = 5.0
+    # The viewer's address as the browser sees it: the console embeds its page.
+    viewer_url: str = field(
+        default_factory=lambda: os.environ.get("RHTAMP_VIEWER_URL", "http://localhost:8080")
+    )
+    # Without it the gateway signs with a secret of its own that no viewer holds: its
+    # view links are then refused (a deployment without a viewer).
+    view_secret_file: str | None = field(
+        default_factory=lambda: os.environ.get("RHTAMP_VIEW_SECRET_FILE") or None
+    )
+    # World frames kept per run for its replay: an hour of robot time at the simulator's
+    # 10 frames per second; later frames are not kept.
+    max_frames_per_run: int = 36000

@@ -26,6 +26,7 @@ from proto.messages import (
     Observation,
     RunRef,
     WorldCreated,
+    WorldScene,
 )
 from services.common.bus import ServiceError
 from services.simulator.frame_feed import DEFAULT_FRAMES, FrameFeed, FrameOptions, FrameSink
@@ -150,6 +151,16 @@ class Simulator:
         world, lock = self._entry(request.run_id)
         with lock:
             return world.observe()
+
+    def scene(self, request: RunRef) -> WorldScene:
+        """The scene a run's world was made from. Read without the world's lock (a scene
+        never changes) and without touching the world, so a viewer asking neither waits
+        behind an execute nor keeps an abandoned world alive."""
+        with self._lock:
+            entry = self._worlds.get(request.run_id)
+        if entry is None:
+            raise KeyError(f"run_id: no world for run {request.run_id!r}")
+        return WorldScene(run_id=request.run_id, scene=entry[0].scene)
 
     def perturb_move(self, run_id: str, object_id: str, xyz: Sequence[float]) -> None:
         world, lock = self._entry(run_id)

@@ -102,6 +102,7 @@ def main(config: BusConfig, instance: str | None = None, workers: int = WORKERS)
         "execute": sim.execute,
         "observe": sim.observe,
         "destroy": sim.destroy,
+        "scene": sim.scene,
     }
     try:
         run_service(

@@ -127,7 +127,7 @@ def stack() -> Iterator[Stack]:
         cwd=ROOT,
     )
     port = free_port()
-    env = {**os.environ, "RHTAMP_PORT": str(port)}
+    env = {**os.environ, "RHTAMP_PORT": str(port), "RHTAMP_VIEWER_PORT": str(free_port())}
     s = Stack(
         f"rhtamp-test-{uuid.uuid4().hex[:6]}",
         f"http://127.0.0.1:{port}",
@@ -176,6 +176,20 @@ def test_rest_run_completes_with_ordered_events(stack: Stack) -> None:
     events = stack.events(run_id)
     _assert_succeeded(stack, run_id, events)
     assert any(e["kind"] == "horizon_check" and e["data"]["start"] > 0 for e in events)
+    # The viewer is a healthy service of the stack, at the address the view link gives,
+    # and the run's world frames, recorded by the gateway, make its replay.
+    (viewer,) = stack.containers("viewer")
+    deadline = time.monotonic() + 120
+    while viewer.attrs["State"]["Health"]["Status"] != "healthy":
+        assert time.monotonic() < deadline, viewer.attrs["State"]["Health"]
+        time.sleep(2)
+        viewer.reload()
+    link = httpx.get(f"{stack.base}/v1/runs/{run_id}/view", headers=stack.headers).json()
+    port = stack.env["RHTAMP_VIEWER_PORT"]
+    assert link["url"].startswith(f"http://localhost:{port}/?websocket=")
+    assert httpx.get(f"http://127.0.0.1:{port}/", timeout=10).status_code == 200
+    replay = httpx.get(f"{stack.base}/v1/runs/{run_id}/replay", headers=stack.headers, timeout=120)
+    assert replay.status_code == 200 and "__VISER_EMBED_DATA__" in replay.text
 
 
 @pytest.mark.parametrize("service", ["motion_planner", "reasoner"])

@@ -18,14 +18,15 @@ from clients.local import free_port
 
 
 class Server:
-    def __init__(self, base: str, key: str) -> None:
+    def __init__(self, base: str, key: str, viewer_port: int) -> None:
         self.base, self.key = base, key
+        self.viewer = f"http://127.0.0.1:{viewer_port}"
         self.headers = {"Authorization": f"Bearer {key}"}
 
 
 @pytest.fixture()
 def server(tmp_path: Path) -> Iterator[Server]:
-    port = free_port()
+    port, viewer_port = free_port(), free_port()
     keys = tmp_path / "api-keys"
     log_path = tmp_path / "serve.log"
     log = log_path.open("wb")
@@ -43,6 +44,8 @@ def server(tmp_path: Path) -> Iterator[Server]:
             f"e2e-{uuid.uuid4().hex[:6]}",
             "--api-keys-file",
             str(keys),
+            "--viewer-port",
+            str(viewer_port),
         ],
         stdout=log,
         stderr=subprocess.STDOUT,
@@ -63,7 +66,7 @@ def server(tmp_path: Path) -> Iterator[Server]:
         # `rhtamp serve` made the file with an admin key on its first start.
         name, _, key = keys.read_text().strip().partition(":")
         assert name == "admin" and len(key) >= 16
-        yield Server(base, key)
+        yield Server(base, key, viewer_port)
     finally:
         proc.send_signal(signal.SIGINT)
         try:

@@ -234,7 +234,8 @@ def test_serve_restarts_a_killed_service_and_sigterm_leaves_nothing(
     with log.open("wb") as out:
         cli = subprocess.Popen(
             [sys.executable, "-m", "clients.cli", "serve", "--port", str(port),
-             "--database", str(tmp_path / "runs.sqlite3"), "--namespace", ns],
+             "--database", str(tmp_path / "runs.sqlite3"), "--namespace", ns,
+             "--viewer-port", str(free_port())],
             stdout=out,
             stderr=subprocess.STDOUT,
             # The gateway asks for API keys (/healthz needs none); an older one ignores it.

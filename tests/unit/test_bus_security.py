@@ -31,6 +31,7 @@ from proto.messages import (
     RunRef,
     WorldCreated,
     WorldFrame,
+    WorldScene,
 )
 from proto.runs import RunAccepted, RunEvent, RunRequest, StartRun
 from services.common.bus import Client, Handler, ServiceError, encoding_for, serve
@@ -105,6 +106,8 @@ def test_secrets_layout_is_least_privilege_and_idempotent(secrets_dir: Path) -> 
         expected = ["ca.pem", "password", "user"]
         if principal == "gateway":  # the REST API's keys are the gateway's secret too
             expected = ["api-keys", *expected]
+        if principal in ("gateway", "viewer"):  # both hold the view links' secret
+            expected = sorted([*expected, "view-secret"])
         assert sorted(p.name for p in folder.iterdir()) == expected
         assert stat.S_IMODE(folder.stat().st_mode) == 0o700
         assert all(stat.S_IMODE(p.stat().st_mode) == 0o600 for p in folder.iterdir())
@@ -115,6 +118,8 @@ def test_secrets_layout_is_least_privilege_and_idempotent(secrets_dir: Path) -> 
     for principal in PRINCIPALS:
         assert users[principal] == (secrets_dir / principal / "password").read_text()
     assert len(set(users.values())) == len(users)  # every password its own
+    view = (secrets_dir / "gateway" / "view-secret").read_bytes()
+    assert len(view) > 32 and (secrets_dir / "viewer" / "view-secret").read_bytes() == view
     before = {p: p.read_bytes() for p in secrets_dir.rglob("*") if p.is_file()}
     ensure_secrets(secrets_dir, namespace="test")
     assert {p: p.read_bytes() for p in secrets_dir.rglob("*") if p.is_file()} == before
@@ -161,7 +166,14 @@ def _sim_handlers(seen: list[str]) -> dict[str, Handler]:
         seen.append(f"destroy {req.run_id}")
         return Ack()
 
-    return {"create": create, "observe": observe, "execute": execute, "destroy": destroy}
+    def scene(req: RunRef) -> WorldScene:
+        seen.append(f"scene {req.run_id}")
+        return WorldScene(run_id=req.run_id, scene=SCENE)
+
+    return {
+        "create": create, "observe": observe, "execute": execute, "destroy": destroy,
+        "scene": scene,
+    }
 
 
 def _raw_get(session: zenoh.Session, key: str, request: Message) -> list[zenoh.Reply]:
@@ -203,7 +215,11 @@ def test_only_registered_callers_reach_a_method(secure: SecureBus) -> None:
         with open_session(secure.login("gateway")) as gw:
             accepted = Client(gw, ns).call("executive", "start", start_req, RunAccepted)
         assert accepted == RunAccepted(run_id="r1", executive="ex1")
-        for intruder in ("reasoner", "gateway"):
+        # The viewer reads a world's scene, and may do nothing else to it.
+        with open_session(secure.login("viewer")) as v:
+            got = Client(v, ns).call("simulator", "scene", RunRef(run_id="seen"), WorldScene)
+        assert got.run_id == "seen"
+        for intruder in ("reasoner", "gateway", "viewer"):
             with open_session(secure.login(intruder)) as s:
                 key = method("simulator", "destroy").key(ns, "sim1")
                 assert _raw_get(s, key, RunRef(run_id=f"by-{intruder}")) == []
@@ -218,7 +234,7 @@ def test_only_registered_callers_reach_a_method(secure: SecureBus) -> None:
             assert (
                 _raw_get(s, method("executive", "cancel").key(ns, "ex1"), RunRef(run_id="r1")) == []
             )
-    assert sim_seen == ["destroy ok"]
+    assert sim_seen == ["destroy ok", "scene seen"]
     assert ex_seen == ["start r1"]
 
 
@@ -422,7 +438,7 @@ def test_only_the_simulator_puts_world_frames(secure: SecureBus) -> None:
     with open_session(secure.login("gateway")) as gw:
         sub = gw.declare_subscriber(world_key(ns, "*"), on_sample)
         time.sleep(0.5)  # let the subscription reach the router
-        for forger in ("executive", "cli"):
+        for forger in ("executive", "cli", "viewer"):
             with open_session(secure.login(forger)) as s:
                 put(s, f"forged{forger[:3]}")
                 time.sleep(0.2)

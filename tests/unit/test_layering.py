@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-LIBRARIES = frozenset({"common", "geometry"})  # services.<library>: shared by the services
+LIBRARIES = frozenset({"common", "geometry", "view3d"})  # services.<library>: shared
 
 
 def _service_imports(path: Path) -> set[str]:

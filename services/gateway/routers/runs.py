@@ -32,7 +32,7 @@ Settings = Annotated[GatewaySettings, Depends(get_settings)]
 Who = Annotated[Principal, Depends(principal)]
 
 
-def _visible(store: RunStore, run_id: str, who: Principal) -> RunRecord:
+def visible_run(store: RunStore, run_id: str, who: Principal) -> RunRecord:
     rec = store.get(run_id)
     if rec is None or not who.may_see(rec.owner):
         raise ApiError(404, ["path", "run_id"], "no such run", "not_found")
@@ -82,7 +82,7 @@ def list_runs(
 
 @router.get("/{run_id}", response_model=RunRecord, responses=responses(401, 404))
 def get_run(run_id: str, store: Store, who: Who) -> RunRecord:
-    return _visible(store, run_id, who)
+    return visible_run(store, run_id, who)
 
 
 @router.post(
@@ -100,7 +100,7 @@ def cancel_run(
 ) -> RunRecord:
     """Cancel a run: a queued one at once, a running one at its next iteration (it
     then ends `cancelled`, as its executive reports)."""
-    rec = _visible(store, run_id, who)
+    rec = visible_run(store, run_id, who)
     if rec.status in FINAL:
         raise ApiError(409, ["path", "run_id"], f"the run is already {rec.status}", "final")
     if rec.status == "queued":
@@ -117,7 +117,7 @@ def cancel_run(
                     503, ["executive"], "the run's executive did not answer", "unavailable"
                 ) from None
             # "no active run": it ended meanwhile; the keeper stores how.
-    return _visible(store, run_id, who)
+    return visible_run(store, run_id, who)
 
 
 def _sse(ev: RunEvent) -> str:
@@ -137,7 +137,7 @@ async def stream_events(
     last_event_id: Annotated[int | None, Header(ge=0)] = None,
 ) -> StreamingResponse:
     """Server-Sent Events of a run, from the first (or after Last-Event-ID) to the end."""
-    _visible(store, run_id, who)
+    visible_run(store, run_id, who)
 
     async def gen() -> AsyncIterator[str]:
         after = last_event_id or 0

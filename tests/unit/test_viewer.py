@@ -1,0 +1,124 @@
+"""The view links' tokens, the gateway's frame recorder, and the viewer's seating of
+browsers, without a bus (the browser tests in tests/e2e run them for real)."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import pytest
+
+from proto.messages import WorldFrame
+from proto.runs import RunHistory
+from proto.scene import Scene
+from services.common.view_tokens import ViewTokenError, issue, verify
+from services.gateway.frame_store import FrameStore
+from services.gateway.frames import FrameRecorder
+from services.viewer.watch import ViewerOptions, Watchers, token_of_path
+
+SECRET = b"s" * 40
+
+
+def test_a_view_token_grants_its_run_only_while_valid_and_unforged() -> None:
+    token = issue(SECRET, "run_1", now=1000.0, ttl_s=60)
+    assert verify(SECRET, token, now=1059.0) == "run_1"
+    with pytest.raises(ViewTokenError, match="expired"):
+        verify(SECRET, token, now=1061.0)
+    with pytest.raises(ViewTokenError, match="not signed"):
+        verify(b"t" * 40, token, now=1000.0)
+    run, expires, sig = token.split(".")
+    with pytest.raises(ViewTokenError, match="not signed"):
+        verify(SECRET, f"run_2.{expires}.{sig}", now=1000.0)  # another run, same signature
+    with pytest.raises(ViewTokenError, match="not signed"):
+        verify(SECRET, f"{run}.{int(expires) + 3600}.{sig}", now=1000.0)  # stretched
+    for garbage in ("", "a.b", "x" * 300, "../../etc.1.x", "r.notanumber.sig"):
+        with pytest.raises(ViewTokenError):
+            verify(SECRET, garbage, now=1000.0)
+    assert token_of_path(f"/view/{token}?x=1") == token
+    assert token_of_path("/other/abc") == ""
+
+
+def _frame(run_id: str, seq: int) -> bytes:
+    return WorldFrame(run_id=run_id, seq=seq, q=[0.1 * seq]).model_dump_json().encode()
+
+
+def test_the_recorder_keeps_only_well_formed_frames_of_running_runs_up_to_the_limit() -> None:
+    store = FrameStore(":memory:", max_frames=3)
+    recorder = FrameRecorder(store, lambda run_id: run_id == "live")
+    ns = "t/run"
+    for seq in range(5):
+        recorder.offer(f"{ns}/live/world", _frame("live", seq))
+    recorder.offer(f"{ns}/live/world", _frame("live", 1))  # a repeat
+    recorder.offer(f"{ns}/done/world", _frame("done", 0))  # not running here
+    recorder.offer(f"{ns}/live/world", _frame("other", 9))  # names another run
+    recorder.offer(f"{ns}/live/world", b"{not json")
+    recorder.offer(f"{ns}/live/world", b"x" * (300 * 1024))
+    recorder.offer(f"{ns}/live/events", _frame("live", 7))  # not a world key
+    recorder.close()
+    assert [f.seq for f in store.frames("live")] == [0, 1, 2]
+    assert store.frames("done") == [] and store.frames("other") == []
+    assert recorder.rejected == 5
+    store.put_replay("live", "<html>replay</html>")
+    assert store.replay("live") == "<html>replay</html>" and store.replay("done") is None
+
+
+@dataclass
+class _Markdown:
+    content: str
+
+
+@dataclass
+class _Gui:
+    shown: list[_Markdown] = field(default_factory=list)
+
+    def add_markdown(self, content: str) -> _Markdown:
+        self.shown.append(_Markdown(content))
+        return self.shown[-1]
+
+
+@dataclass
+class _Browser:
+    client_id: int
+    gui: _Gui = field(default_factory=_Gui)
+    scene: Any = None
+    camera: Any = None
+
+
+class _Source:
+    def __init__(self) -> None:
+        self.followed: list[str] = []
+        self.stopped: list[str] = []
+
+    def scene(self, run_id: str) -> Scene | None:
+        return None  # not executing yet: nothing to draw
+
+    def history(self, run_id: str, after: int) -> RunHistory | None:
+        return None
+
+    def follow(self, run_id: str, on_frame: Callable[[bytes], None]) -> Callable[[], None]:
+        self.followed.append(run_id)
+        on_frame(_frame(run_id, 0))
+        return lambda: self.stopped.append(run_id)
+
+
+def test_the_viewer_seats_a_browser_at_the_run_of_its_link_and_no_other() -> None:
+    source = _Source()
+    watchers = Watchers(source, SECRET, ViewerOptions(max_per_run=2))
+    token = issue(SECRET, "run_1", now=1000.0)
+    forged = issue(b"x" * 40, "run_2", now=1000.0)
+    refused = _Browser(1)
+    assert watchers.join(refused, f"/view/{forged}", now=1000.0) is None
+    assert "No view" in refused.gui.shown[0].content and watchers.runs() == []
+    a, b, c = _Browser(2), _Browser(3), _Browser(4)
+    assert watchers.join(a, f"/view/{token}", now=1000.0) == "run_1"
+    assert watchers.join(b, f"/view/{token}", now=1000.0) == "run_1"
+    assert watchers.join(c, f"/view/{token}", now=1000.0) is None  # the run is full
+    assert source.followed == ["run_1"]  # one subscription per run, not per browser
+    watchers.pump(now=5.0)
+    panel = a.gui.shown[-1].content
+    assert "Run run_1" in panel and "joints: `0.000`" in panel
+    watchers.leave(2)
+    assert source.stopped == []
+    watchers.leave(3)
+    assert source.stopped == ["run_1"] and watchers.runs() == []
