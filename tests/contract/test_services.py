@@ -91,6 +91,7 @@ def sample_requests(service: str) -> list[tuple[str, Message]]:
                     retreat=HOLD,
                 ),
             ),
+            ("scene", RunRef(run_id="c1")),
             ("destroy", RunRef(run_id="c1")),
         ]
     if service == "executive":
