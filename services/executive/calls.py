@@ -118,6 +118,19 @@ class Calls(RunState):
             cache_hits=reply.cache_hits,
             ik_calls=reply.ik_calls,
             ahead=ahead is not None,
+            # Where the window's places put their objects and how its picks hold them:
+            # what a viewer draws over the scene.
+            placements=[
+                {"object": g.object_id, "pose": g.placement.model_dump()}
+                for g in reply.geometry
+                if g.placement is not None
+            ],
+            grasps=[
+                {"object": g.object_id, "object_pose": g.object_pose.model_dump(),
+                 "grasp": g.grasp.model_dump()}
+                for g in reply.geometry
+                if g.placement is None
+            ],
         )
         return reply
 

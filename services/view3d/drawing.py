@@ -65,6 +65,45 @@ def wxyz(pose: Pose) -> np.ndarray:
     )
 
 
+def matrix(pose: Pose) -> np.ndarray:
+    """The pose as a 4x4 homogeneous transform (R = Rz(yaw) Ry(pitch) Rx(roll))."""
+    r, p, y = pose.rpy
+    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
+    t = np.eye(4)
+    t[:3, :3] = [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+    t[:3, 3] = pose.xyz
+    return t
+
+
+def quaternion(rotation: np.ndarray) -> np.ndarray:
+    """w, x, y, z of a rotation matrix."""
+    m = rotation
+    w = np.sqrt(max(0.0, 1.0 + m[0, 0] + m[1, 1] + m[2, 2])) / 2.0
+    x = np.copysign(np.sqrt(max(0.0, 1.0 + m[0, 0] - m[1, 1] - m[2, 2])) / 2.0, m[2, 1] - m[1, 2])
+    y = np.copysign(np.sqrt(max(0.0, 1.0 - m[0, 0] + m[1, 1] - m[2, 2])) / 2.0, m[0, 2] - m[2, 0])
+    z = np.copysign(np.sqrt(max(0.0, 1.0 - m[0, 0] - m[1, 1] + m[2, 2])) / 2.0, m[1, 0] - m[0, 1])
+    return np.array([w, x, y, z])
+
+
+def tool_pose(object_pose: Pose, grasp: Pose) -> np.ndarray:
+    """The hand's pose (world) that holds an object at `object_pose` by `grasp` (the
+    object's pose in the tool frame): T_world_tool = T_world_object * T_tool_object^-1."""
+    world: np.ndarray = matrix(object_pose) @ np.linalg.inv(matrix(grasp))
+    return world
+
+
+@dataclass(frozen=True)
+class Targets:
+    """What the window's bindings will do: objects placed at poses, hands at grasps."""
+
+    placements: tuple[tuple[str, Pose], ...] = ()
+    grasps: tuple[tuple[str, np.ndarray], ...] = ()
+
+
 @dataclass(frozen=True)
 class DrawOptions:
     table_colour: Rgb = (176, 140, 100)
@@ -72,6 +111,9 @@ class DrawOptions:
     # the object, drawn as a wireframe so the object stays visible inside it.
     window_colour: Rgb = (255, 120, 0)
     window_margin_m: float = 0.015
+    # A placement to come is the object's ghost; a grasp to come, the hand's axes.
+    ghost_opacity: float = 0.35
+    grasp_axes_m: float = 0.08
     floor_size_m: float = 6.0
     # The first camera: in front of and above the robot's base, looking at its table.
     camera_from: tuple[float, float, float] = (1.9, -1.3, 1.3)
@@ -99,6 +141,8 @@ class SceneDrawing:
         self.scene, self.options = scene, options
         self._api = target.scene
         self._marked: dict[str, object] = {}
+        self._targets: list[object] = []
+        self._shown_targets: Targets = Targets()
         o = options
         self._api.add_grid("/floor", width=o.floor_size_m, height=o.floor_size_m)
         for s in scene.surfaces:
@@ -171,4 +215,39 @@ class SceneDrawing:
                 f"/window/{object_id}", radius=radius, height=height,
                 color=self.options.window_colour, wireframe=True,
                 position=handle.position,  # type: ignore[attr-defined]
+            )
+
+    def mark_targets(self, targets: Targets) -> None:
+        """Draw exactly `targets`: a ghost of each object where a place will put it, the
+        hand's axes where a pick will hold it."""
+        if targets == self._shown_targets:
+            return
+        for handle in self._targets:
+            handle.remove()  # type: ignore[attr-defined]
+        self._targets, self._shown_targets = [], targets
+        o = self.options
+        for i, (object_id, pose) in enumerate(targets.placements):
+            if object_id not in self._objects:
+                continue
+            obj = self.scene.object(object_id)
+            g, name = obj.geometry, f"/next/place_{i}_{object_id}"
+            rgb, at, turn = colour(obj.color), np.array(pose.xyz), wxyz(pose)
+            if isinstance(g, Box):
+                ghost: object = self._api.add_box(
+                    name, color=rgb, dimensions=np.array(g.size), opacity=o.ghost_opacity,
+                    position=at, wxyz=turn, cast_shadow=False,
+                )
+            else:
+                ghost = self._api.add_cylinder(
+                    name, radius=g.radius, height=g.height, color=rgb,
+                    opacity=o.ghost_opacity, position=at, wxyz=turn, cast_shadow=False,
+                )
+            self._targets.append(ghost)
+        for i, (object_id, tool) in enumerate(targets.grasps):
+            self._targets.append(
+                self._api.add_frame(
+                    f"/next/grasp_{i}_{object_id}", axes_length=o.grasp_axes_m,
+                    axes_radius=o.grasp_axes_m / 12.0, position=tool[:3, 3],
+                    wxyz=quaternion(tool[:3, :3]),
+                )
             )

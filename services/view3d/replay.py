@@ -9,29 +9,13 @@ replay at a time on it.
 
 from __future__ import annotations
 
-import re
 import threading
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from proto.messages import WorldFrame
 from proto.scene import Scene
-from services.view3d.drawing import SceneDrawing
-
-_ARGS = re.compile(r"\(([^)]*)\)")
-
-
-def window_objects(window: Sequence[str], scene: Scene) -> list[str]:
-    """The scene's objects named in a horizon window's actions (`pick(o3, table)`)."""
-    known = {o.id for o in scene.objects}
-    found: list[str] = []
-    for action in window:
-        m = _ARGS.search(action)
-        for arg in (m.group(1).split(",") if m else []):
-            name = arg.strip()
-            if name in known and name not in found:
-                found.append(name)
-    return found
+from services.view3d.drawing import SceneDrawing, Targets
 
 
 @dataclass(frozen=True)
@@ -48,10 +32,11 @@ DEFAULT_REPLAY = ReplayOptions()
 
 @dataclass(frozen=True)
 class WindowMark:
-    """From `sim_time_s` on, the horizon window touches these objects."""
+    """From `sim_time_s` on, the horizon window touches these objects, these ways."""
 
     sim_time_s: float
     objects: tuple[str, ...]
+    targets: Targets = field(default_factory=Targets)
 
 
 class ReplayBuilder:
@@ -99,7 +84,9 @@ class ReplayBuilder:
                     if last_t is not None:
                         recording.insert_sleep(max(0.0, t - last_t))
                     while pending and pending[0].sim_time_s <= t:
-                        drawing.mark_window(pending.pop(0).objects)
+                        mark = pending.pop(0)
+                        drawing.mark_window(mark.objects)
+                        drawing.mark_targets(mark.targets)
                     drawing.apply(frame)
                     last_t = t
                 recording.insert_sleep(self.options.tail_s)

@@ -24,8 +24,8 @@ from proto.messages import WorldFrame
 from proto.runs import RunEvent, RunHistory
 from proto.scene import Scene
 from services.common.view_tokens import ViewTokenError, verify
-from services.view3d.drawing import SceneDrawing
-from services.view3d.replay import window_objects
+from services.view3d.drawing import SceneDrawing, Targets
+from services.view3d.window import window_objects, window_targets
 
 log = logging.getLogger("rhtamp.viewer")
 
@@ -94,6 +94,7 @@ class RunWatch:
     status: str = "waiting for the run to execute"
     lines: dict[str, str] = field(default_factory=dict)
     window: tuple[str, ...] = ()
+    targets: Targets = field(default_factory=Targets)
     stop: Callable[[], None] | None = None
 
 
@@ -217,6 +218,7 @@ class Watchers:
             watch.lines["window"] = ", ".join(names)
             if watch.scene is not None:
                 watch.window = tuple(window_objects(names, watch.scene))
+                watch.targets = window_targets(d, watch.scene)
         elif ev.kind == "execution":
             watch.lines["action"] = str(d.get("action", ""))
         elif ev.kind == "replan" and d.get("added"):
@@ -234,6 +236,7 @@ class Watchers:
             fresh = True
         if seat.drawing is not None:
             seat.drawing.mark_window(watch.window)
+            seat.drawing.mark_targets(watch.targets)
             if fresh and watch.frame is not None:
                 seat.drawing.apply(watch.frame)
         content = self._panel(watch)

@@ -848,3 +848,26 @@ def test_every_event_carries_the_time_split_so_far() -> None:
         set(s) == {"task_planning_s", "reasoning_s", "motion_planning_s", "execution_s"}
         for _, s in spent
     )
+
+
+def test_a_horizon_check_event_says_where_places_put_objects_and_picks_hold_them() -> None:
+    """What the viewer draws over the scene: each feasible binding of the window, a
+    place by the object's pose after it, a pick by the object's pose and the grasp."""
+    checks: list[dict[str, Any]] = []
+    world = ScriptedWorld()
+    run = Run(
+        "r",
+        SCENE,
+        RunSettings(horizon=4),
+        world,
+        lambda kind, _msg, _it, data: checks.append(data) if kind == "horizon_check" else None,
+    )
+    assert run.run().status == "succeeded"
+    for data in checks:
+        assert len(data["placements"]) + len(data["grasps"]) == data["feasible"]
+        for p in data["placements"]:
+            Pose.model_validate(p["pose"])
+        for g in data["grasps"]:
+            Pose.model_validate(g["object_pose"])
+            Pose.model_validate(g["grasp"])
+    assert any(d["placements"] for d in checks) and any(d["grasps"] for d in checks)

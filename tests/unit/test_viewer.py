@@ -11,7 +11,7 @@ import pytest
 
 from proto.messages import WorldFrame
 from proto.runs import RunHistory
-from proto.scene import Scene
+from proto.scene import Pose, Scene
 from services.common.view_tokens import ViewTokenError, issue, verify
 from services.gateway.frame_store import FrameStore
 from services.gateway.frames import FrameRecorder
@@ -122,3 +122,33 @@ def test_the_viewer_seats_a_browser_at_the_run_of_its_link_and_no_other() -> Non
     assert source.stopped == []
     watchers.leave(3)
     assert source.stopped == ["run_1"] and watchers.runs() == []
+
+
+def test_the_window_targets_are_read_from_event_data_skipping_what_is_malformed() -> None:
+    import numpy as np
+
+    from services.common.scenarios import load_scene
+    from services.view3d.drawing import matrix
+    from services.view3d.window import window_objects, window_targets
+
+    scene = load_scene("clutter_table/15/problem_0")
+    a, b = scene.objects[0].id, scene.objects[1].id
+    at = {"xyz": (0.5, 0.1, 0.8), "rpy": (0.0, 0.0, 1.0)}
+    grasp = {"xyz": (0.0, 0.0, 0.02), "rpy": (3.14159, 0.0, 0.0)}
+    data = {
+        "placements": [
+            {"object": a, "pose": at},
+            {"object": "ghost", "pose": at},  # not an object of the scene
+            {"object": b, "pose": {"xyz": "high"}},  # not a pose
+            "garbage",
+        ],
+        "grasps": [{"object": b, "object_pose": at, "grasp": grasp}, {"object": b}],
+    }
+    t = window_targets(data, scene)
+    assert [(o, p.xyz) for o, p in t.placements] == [(a, (0.5, 0.1, 0.8))]
+    ((held, tool),) = t.grasps
+    assert held == b
+    # The hand at `tool`, holding by `grasp`, has the object where it is.
+    assert np.allclose(tool @ matrix(Pose.model_validate(grasp)), matrix(Pose.model_validate(at)))
+    assert window_targets({}, scene).placements == ()
+    assert window_objects([f"pick({a}, table)", f"place({b}, table)", "noop"], scene) == [a, b]

@@ -26,7 +26,8 @@ from services.gateway.frames import FrameRecorder
 from services.gateway.routers.runs import visible_run
 from services.gateway.settings import GatewaySettings
 from services.gateway.store import FINAL, RunStore
-from services.view3d.replay import ReplayBuilder, WindowMark, window_objects
+from services.view3d.replay import ReplayBuilder, WindowMark
+from services.view3d.window import window_objects, window_targets
 
 router = APIRouter(prefix="/v1/runs", tags=["views"])
 
@@ -68,7 +69,8 @@ def window_marks(events: list[RunEvent], scene: Scene, start_s: float) -> list[W
             continue
         at = spent.get("execution_s", 0.0) if isinstance(spent, dict) else 0.0
         names = [str(a) for a in window]
-        marks.append(WindowMark(start_s + float(at), tuple(window_objects(names, scene))))
+        objects = tuple(window_objects(names, scene))
+        marks.append(WindowMark(start_s + float(at), objects, window_targets(ev.data, scene)))
     return marks
 
 
