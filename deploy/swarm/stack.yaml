@@ -167,11 +167,15 @@ services:
       <<: *bus
       RHTAMP_DB: /data/gateway.sqlite3
       RHTAMP_API_KEYS_FILE: /run/secrets/api-keys
+      # The viewer runs on the same node (both pinned to a manager), on its own port.
+      RHTAMP_VIEWER_URL: http://localhost:${RHTAMP_VIEWER_PORT:-8080}
+      RHTAMP_VIEW_SECRET_FILE: /run/secrets/view-secret
     secrets:
       - {source: ca, target: ca.pem}
       - {source: gateway_user, target: user}
       - {source: gateway_password, target: password}
       - {source: gateway_api_keys, target: api-keys}
+      - {source: view_secret, target: view-secret}
     ports:
       - target: 8000
         published: "${RHTAMP_PORT:-8000}"
@@ -188,6 +192,36 @@ services:
       # Its store is a file on its node's volume: the gateway stays on that node.
       placement:
         constraints: ["node.role == manager"]
+      restart_policy:
+        condition: any
+
+  viewer:
+    image: rhtamp:latest
+    init: true
+    command: ["python", "-m", "services.viewer", "--host", "0.0.0.0", "--port", "8080"]
+    environment:
+      <<: *bus
+      RHTAMP_VIEW_SECRET_FILE: /run/secrets/view-secret
+    secrets:
+      - {source: ca, target: ca.pem}
+      - {source: viewer_user, target: user}
+      - {source: viewer_password, target: password}
+      - {source: view_secret, target: view-secret}
+    ports:
+      - target: 8080
+        published: "${RHTAMP_VIEWER_PORT:-8080}"
+        protocol: tcp
+        mode: host
+    healthcheck:
+      <<: *health
+      test: ["CMD", "python", "-m", "services.common.healthcheck", "viewer"]
+    deploy:
+      endpoint_mode: dnsrr
+      replicas: 1
+      # Published on its node's port, as the gateway: the console's link names it.
+      placement:
+        constraints: ["node.role == manager"]
+      update_config: *update
       restart_policy:
         condition: any
 
@@ -215,3 +249,6 @@ secrets:
   gateway_user: {file: ../../.secrets/gateway/user}
   gateway_password: {file: ../../.secrets/gateway/password}
   gateway_api_keys: {file: ../../.secrets/gateway/api-keys}
+  viewer_user: {file: ../../.secrets/viewer/user}
+  viewer_password: {file: ../../.secrets/viewer/password}
+  view_secret: {file: ../../.secrets/gateway/view-secret}

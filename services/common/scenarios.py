@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 import yaml
 from pydantic import ValidationError
@@ -48,6 +49,25 @@ def load_scene(name_or_path: str) -> Scene:
         first = exc.errors()[0]
         loc = ".".join(str(x) for x in first["loc"])
         raise ScenarioError(f"scenario {name_or_path!r}: {loc}: {first['msg']}") from None
+
+
+def read_scene_text(text: str) -> dict[str, Any]:
+    """The mapping of a scene file's text (YAML, or JSON, which is YAML too) given by a
+    client. Anchors and aliases are refused: a few lines of them can stand for a tree
+    too large to check (the "billion laughs")."""
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+                raise ScenarioError("scene: YAML anchors and aliases are not accepted")
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        problem = str(getattr(exc, "problem", "") or "syntax error")
+        raise ScenarioError(f"scene: not YAML or JSON ({problem[:100]})") from None
+    except RecursionError:
+        raise ScenarioError("scene: nested too deeply") from None
+    if not isinstance(data, dict):
+        raise ScenarioError("scene: the file must hold a mapping (a scene)")
+    return data
 
 
 def dump_scene(scene: Scene, path: Path) -> None:

@@ -14,7 +14,7 @@ from services.gateway.frame_store import FrameStore
 from services.gateway.frames import FrameRecorder
 from services.gateway.keeper import RunKeeper
 from services.gateway.limits import BodyLimit
-from services.gateway.routers import console, docs, health, runs, scenarios, views
+from services.gateway.routers import console, docs, health, runs, scenarios, scenes, views
 from services.gateway.settings import GatewaySettings
 from services.gateway.store import RunStore
 from services.view3d.replay import ReplayBuilder
@@ -57,6 +57,7 @@ def create_app(
     app.include_router(runs.router)
     app.include_router(views.router)
     app.include_router(scenarios.router)
+    app.include_router(scenes.router)
     app.include_router(health.router)
     docs.install(app)
     console.install(app)

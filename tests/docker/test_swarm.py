@@ -40,8 +40,9 @@ def _swarm_state() -> str:
 
 
 class Swarm:
-    def __init__(self, name: str, base: str, key: str) -> None:
+    def __init__(self, name: str, base: str, key: str, viewer_port: int) -> None:
         self.name, self.base, self.key = name, base, key
+        self.viewer_port = viewer_port
 
     def wait_healthy(self, timeout_s: float = 300) -> None:
         deadline = time.monotonic() + timeout_s
@@ -74,14 +75,14 @@ def swarm() -> Iterator[Swarm]:
         check=True, timeout=60, cwd=ROOT,
     )
     name = f"rhtamp-swarm-{uuid.uuid4().hex[:6]}"
-    port = free_port()
+    port, viewer_port = free_port(), free_port()
     _docker("swarm", "init", "--advertise-addr", "127.0.0.1")
     try:
         _docker(
             "stack", "deploy", "--resolve-image", "never", "-c", str(STACK_FILE), name,
-            env={**os.environ, "RHTAMP_PORT": str(port)},
+            env={**os.environ, "RHTAMP_PORT": str(port), "RHTAMP_VIEWER_PORT": str(viewer_port)},
         )
-        s = Swarm(name, f"http://127.0.0.1:{port}", admin_key())
+        s = Swarm(name, f"http://127.0.0.1:{port}", admin_key(), viewer_port)
         s.wait_healthy()
         yield s
     finally:
@@ -133,3 +134,24 @@ def test_runs_complete_on_two_executives_through_a_rolling_update(swarm: Swarm) 
     ] * len(runs)
     assert len({r.executive for r in done}) == 2, "both executives should have taken runs"
     assert _swarm_state() == "active"
+
+
+def test_the_viewer_serves_on_its_node_at_the_address_of_the_view_links(swarm: Swarm) -> None:
+    with RestClient(swarm.base, swarm.key) as api:
+        run = api.submit(RunRequest(scenario="clutter_table/15/problem_0"))
+        done = api.wait(run.id, timeout_s=600)
+    assert done.status == "succeeded"
+    link = httpx.get(
+        f"{swarm.base}/v1/runs/{run.id}/view",
+        headers={"Authorization": f"Bearer {swarm.key}"}, timeout=10,
+    ).json()
+    assert link["url"].startswith(f"http://localhost:{swarm.viewer_port}/?websocket=")
+    deadline = time.monotonic() + 180
+    while True:
+        try:
+            if httpx.get(f"http://127.0.0.1:{swarm.viewer_port}/", timeout=5).status_code == 200:
+                break
+        except httpx.HTTPError:
+            pass
+        assert time.monotonic() < deadline, "the viewer does not answer on its port"
+        time.sleep(2)

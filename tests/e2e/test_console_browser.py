@@ -15,6 +15,7 @@ import pytest
 from playwright.sync_api import Browser, Page, Route, sync_playwright
 from playwright.sync_api import TimeoutError as PlaywrightTimeout
 
+from services.common.scenarios import resolve
 from tests.e2e.conftest import Server
 
 ARTIFACTS = Path(".cache") / "artifacts"
@@ -67,7 +68,7 @@ def _joints(page: Page) -> str | None:
 
 
 def test_the_console_submits_a_run_and_shows_it_live_in_3d(
-    server: Server, browser: Browser
+    server: Server, browser: Browser, tmp_path: Path
 ) -> None:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     context = browser.new_context(viewport={"width": 1400, "height": 900})
@@ -76,6 +77,15 @@ def test_the_console_submits_a_run_and_shows_it_live_in_3d(
     _sign_in(page, server)
     page.click("a[href='#/submit']")
     page.wait_for_selector("#scenario option[value='clutter_table/15/problem_0']", state="attached")
+    # A scene file with a wrong field is refused, the field named, nothing submitted.
+    wrong = tmp_path / "wrong.yaml"
+    wrong.write_text(resolve("clutter_table/15/problem_0").read_text().replace("goal:", "gaol:"))
+    page.set_input_files("#scene-file", str(wrong))
+    page.click("#submit-button")
+    page.wait_for_selector("#submit-error:has-text('Scene file not accepted')")
+    assert "body.goal: Field required" in page.inner_text("#submit-error")
+    assert httpx.get(f"{server.base}/v1/runs", headers=server.headers).json() == []
+    page.set_input_files("#scene-file", [])
     page.select_option("#scenario", "clutter_table/15/problem_0")
     page.check("#realtime")  # at the robot's own speed, so the view has time to move
     page.click("#submit-button")

@@ -83,10 +83,17 @@ async function submit(ev) {
   const body = {};
   const file = $("scene-file").files[0];
   try {
-    if (file) body.scene = JSON.parse(await file.text());
-    else body.scenario = $("scenario").value;
+    if (file) {
+      // YAML or JSON, read and checked by the gateway (the field errors name the line's key).
+      const parsed = await api("/v1/scenes/parse", {
+        method: "POST", body: await file.text(), headers: { "Content-Type": "application/yaml" },
+      });
+      body.scene = await parsed.json();
+    } else {
+      body.scenario = $("scenario").value;
+    }
   } catch (e) {
-    text($("submit-error"), `scene file: not JSON (${e.message})`);
+    text($("submit-error"), `Scene file not accepted: ${e.message}`);
     return;
   }
   if ($("robot").value) body.robot = $("robot").value;
