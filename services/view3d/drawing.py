@@ -220,7 +220,7 @@ class SceneDrawing:
     def mark_targets(self, targets: Targets) -> None:
         """Draw exactly `targets`: a ghost of each object where a place will put it, the
         hand's axes where a pick will hold it."""
-        if targets == self._shown_targets:
+        if targets is self._shown_targets:  # the same event's (arrays do not compare)
             return
         for handle in self._targets:
             handle.remove()  # type: ignore[attr-defined]

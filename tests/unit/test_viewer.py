@@ -152,3 +152,32 @@ def test_the_window_targets_are_read_from_event_data_skipping_what_is_malformed(
     assert np.allclose(tool @ matrix(Pose.model_validate(grasp)), matrix(Pose.model_validate(at)))
     assert window_targets({}, scene).placements == ()
     assert window_objects([f"pick({a}, table)", f"place({b}, table)", "noop"], scene) == [a, b]
+
+
+def test_a_replay_draws_the_windows_targets_and_plays_the_frames() -> None:
+    import base64
+
+    from services.common.scenarios import load_scene
+    from services.view3d.replay import ReplayBuilder, WindowMark
+    from services.view3d.window import window_targets
+
+    scene = load_scene("clutter_table/15/problem_0")
+    a = scene.objects[0].id
+    at = {"xyz": (0.5, 0.1, 0.8), "rpy": (0.0, 0.0, 1.0)}
+    data = {
+        "placements": [{"object": a, "pose": at}],
+        "grasps": [{"object": a, "object_pose": at, "grasp": at}],
+    }
+    marks = [
+        WindowMark(0.0, (a,), window_targets(data, scene)),
+        WindowMark(0.5, (a,), window_targets(data, scene)),
+        WindowMark(1.0, (), window_targets({}, scene)),
+    ]
+    frames = [WorldFrame(run_id="r", seq=i, sim_time_s=i / 10, q=[0.01 * i] * 7) for i in range(15)]
+    builder = ReplayBuilder()
+    try:
+        html = builder.build(scene, reversed(frames), marks, title="t")
+    finally:
+        builder.close()
+    embedded = html.split('window.__VISER_EMBED_DATA__="', 1)[1].split('"', 1)[0]
+    assert len(base64.b64decode(embedded)) > 1000
