@@ -30,6 +30,7 @@ from services.view3d.window import window_objects, window_targets
 log = logging.getLogger("rhtamp.viewer")
 
 VIEW_PATH = "/view/"
+NOT_EXECUTING = "not executing here now (queued, or ended: its replay is on the console)"
 # A frame of a scene at its object limit is ~30 kB; anything far larger is not a frame.
 MAX_FRAME_BYTES = 256 * 1024
 
@@ -91,7 +92,7 @@ class RunWatch:
     frame: WorldFrame | None = None
     after: int = 0
     last_history: float = 0.0
-    status: str = "waiting for the run to execute"
+    status: str = NOT_EXECUTING
     lines: dict[str, str] = field(default_factory=dict)
     window: tuple[str, ...] = ()
     targets: Targets = field(default_factory=Targets)
@@ -180,10 +181,12 @@ class Watchers:
                 log.exception("view of run %s", watch.run_id)
 
     def _pump_run(self, watch: RunWatch, now: float) -> None:
-        if watch.scene is None:
-            watch.scene = self.source.scene(watch.run_id)
+        # The bus is asked at the history's pace, not the drawing's: a run that is not
+        # executing (queued, or ended) must not slow the other runs' views.
         if now - watch.last_history >= self.options.history_every_s:
             watch.last_history = now
+            if watch.scene is None:
+                watch.scene = self.source.scene(watch.run_id)
             self._read_history(watch)
         with self._lock:
             payload, watch.latest = watch.latest, None
@@ -201,6 +204,8 @@ class Watchers:
     def _read_history(self, watch: RunWatch) -> None:
         history = self.source.history(watch.run_id, watch.after)
         if history is None:
+            if watch.after == 0:
+                watch.status = NOT_EXECUTING
             return
         for ev in history.events:
             watch.after = max(watch.after, ev.seq)

@@ -89,8 +89,10 @@ class _Source:
     def __init__(self) -> None:
         self.followed: list[str] = []
         self.stopped: list[str] = []
+        self.asked = 0
 
     def scene(self, run_id: str) -> Scene | None:
+        self.asked += 1
         return None  # not executing yet: nothing to draw
 
     def history(self, run_id: str, after: int) -> RunHistory | None:
@@ -117,7 +119,10 @@ def test_the_viewer_seats_a_browser_at_the_run_of_its_link_and_no_other() -> Non
     assert source.followed == ["run_1"]  # one subscription per run, not per browser
     watchers.pump(now=5.0)
     panel = a.gui.shown[-1].content
-    assert "Run run_1" in panel and "joints: `0.000`" in panel
+    assert "Run run_1" in panel and "joints: `0.000`" in panel and "not executing" in panel
+    for k in range(10):  # drawn 20 times a second, the bus asked once a second
+        watchers.pump(now=5.0 + k / 20)
+    assert source.asked == 1
     watchers.leave(2)
     assert source.stopped == []
     watchers.leave(3)
