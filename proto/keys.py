@@ -151,6 +151,14 @@ def world_key(ns: str, run_id: str) -> str:
     return f"{ns}/run/{run_id}/world"
 
 
+def run_id_of_key(key: str, leaf: str) -> str | None:
+    """The run id of `<ns>/run/<id>/<leaf>` (`events`, `world`), or None for any other key."""
+    parts = key.split("/")
+    if len(parts) >= 3 and parts[-1] == leaf and parts[-3] == "run":
+        return parts[-2]
+    return None
+
+
 def hold_key(ns: str, service: str, instance: str, run_id: str) -> str:
     return f"{ns}/hold/{service}/{instance}/{run_id}"
 

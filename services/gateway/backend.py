@@ -13,7 +13,7 @@ from typing import Protocol
 
 import zenoh
 
-from proto.keys import SERVICES, events_key
+from proto.keys import SERVICES, events_key, run_id_of_key
 from proto.messages import Ack, RunRef
 from proto.runs import RunAccepted, RunHistory, RunHistoryRequest, StartRun
 from services.common.bus import Client
@@ -31,14 +31,6 @@ class Backend(Protocol):
     def alive(self) -> dict[str, list[str]]: ...
 
 
-def run_id_of_events_key(key: str) -> str | None:
-    """The run id of `<ns>/run/<id>/events`, or None for any other key."""
-    parts = key.split("/")
-    if len(parts) >= 3 and parts[-1] == "events" and parts[-3] == "run":
-        return parts[-2]
-    return None
-
-
 class BusBackend:
     """Calls the executives over Zenoh; `on_news(run_id)` hears of new events."""
 
@@ -51,7 +43,7 @@ class BusBackend:
         def nudge(sample: zenoh.Sample) -> None:
             # Only the key is read: the payload is not trusted, and parsing it here
             # would block Zenoh's thread.
-            run_id = run_id_of_events_key(str(sample.key_expr))
+            run_id = run_id_of_key(str(sample.key_expr), "events")
             if run_id is not None:
                 on_news(run_id)
 

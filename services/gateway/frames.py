@@ -18,7 +18,7 @@ from collections.abc import Callable
 import zenoh
 from pydantic import ValidationError
 
-from proto.keys import world_key
+from proto.keys import run_id_of_key, world_key
 from proto.messages import WorldFrame
 from services.gateway.frame_store import FrameStore
 
@@ -28,14 +28,6 @@ log = logging.getLogger("rhtamp.gateway")
 MAX_FRAME_BYTES = 256 * 1024
 QUEUE_FRAMES = 4096
 BATCH_FRAMES = 256
-
-
-def run_id_of_world_key(key: str) -> str | None:
-    """The run id of `<ns>/run/<id>/world`, or None for any other key."""
-    parts = key.split("/")
-    if len(parts) >= 3 and parts[-1] == "world" and parts[-3] == "run":
-        return parts[-2]
-    return None
 
 
 class FrameRecorder:
@@ -58,7 +50,7 @@ class FrameRecorder:
             self.dropped += 1
 
     def _frame(self, key: str, payload: bytes) -> WorldFrame | None:
-        run_id = run_id_of_world_key(key)
+        run_id = run_id_of_key(key, "world")
         if run_id is None or len(payload) > MAX_FRAME_BYTES:
             return None
         try:
