@@ -19,6 +19,7 @@ from clients.remote import add_remote_commands
 from clients.run_client import FINAL_EVENT_SLACK_S, RunClient
 from clients.run_flags import add_run_flags, run_request
 from clients.supervisor import Interrupted, stop_on_signals
+from proto.keys import VIEWER_PORT
 from proto.runs import RunEvent, RunRequest, RunResult, StartRun
 from services.common.bus import Client, ServiceError
 from services.common.bus_secrets import ensure_api_keys_file
@@ -172,7 +173,7 @@ def main(argv: list[str] | None = None) -> int:
     v.add_argument("--database", default=str(Path(".cache") / "gateway.sqlite3"))
     v.add_argument("--namespace", default="rhtamp")
     v.add_argument(
-        "--viewer-port", type=int, default=8080,
+        "--viewer-port", type=int, default=VIEWER_PORT,
         help="the 3D viewer's port, which the console embeds (0: no viewer)",
     )
     v.add_argument(

@@ -45,6 +45,8 @@ SERVICES = ("task_planner", "reasoner", "motion_planner", "simulator", "executiv
 # The 3D viewer: not a worker (nothing calls it over the bus; browsers reach it on its
 # own port), but a principal that watches runs.
 VIEWER = "viewer"
+# The port browsers reach it on, unless a deployment says otherwise.
+VIEWER_PORT = 8080
 # Who logs in to the bus: every service as itself, the viewer, the gateway, and `cli`
 # (the local clients of `rhtamp solve` and `rhtamp bench`). The router's access control
 # is built from the tables below, so a method's callers are written down once, here.

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, get_args
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from proto.scene import Pose, Scene
 
@@ -242,6 +242,22 @@ class WorldFrame(Message):
     q: list[float] = Field(description="the arm's joint positions")
     fingers: list[float] = []
     objects: dict[str, Pose] = {}
+
+
+# A frame of a scene at its object limit is ~30 kB of JSON; far larger is not a frame.
+MAX_FRAME_BYTES = 256 * 1024
+
+
+def read_frame(payload: bytes, run_id: str) -> WorldFrame | None:
+    """The frame of run `run_id` in a payload off the bus, or None: too large, not a
+    WorldFrame, or another run's (a frame names its run; the key it came on must agree)."""
+    if len(payload) > MAX_FRAME_BYTES:
+        return None
+    try:
+        frame = WorldFrame.model_validate_json(payload)
+    except ValidationError:
+        return None
+    return frame if frame.run_id == run_id else None
 
 
 class WorldScene(Message):

@@ -18,7 +18,7 @@ import time
 import urllib.request
 from dataclasses import replace
 
-from proto.keys import SERVICES
+from proto.keys import SERVICES, VIEWER_PORT
 from proto.messages import Ping, Pong
 from services.common.bus import Client, ServiceError
 from services.common.config import BusConfig, open_session
@@ -49,7 +49,7 @@ def check(service: str, config: BusConfig, timeout_s: float = 3.0) -> str:
         with urllib.request.urlopen("http://127.0.0.1:8000/healthz", timeout=timeout_s) as r:
             return f"gateway: {json.load(r)['status']}"
     if service == "viewer":
-        port = os.environ.get("RHTAMP_VIEWER_PORT", "8080")
+        port = os.environ.get("RHTAMP_VIEWER_PORT", str(VIEWER_PORT))
         with urllib.request.urlopen(f"http://127.0.0.1:{port}/", timeout=timeout_s) as r:
             return f"viewer: HTTP {r.status}"
     if service == "router":

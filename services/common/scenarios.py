@@ -97,7 +97,7 @@ def scene_for(request: RunRequest) -> Scene:
 
 
 def scenario_names() -> list[str]:
-    """Every scenario's name under the root (`clutter_table/15/problem_0`), sorted."""
+    """Every scenario's name under the root (`<family>/<size>/problem_<k>`), sorted."""
     root = scenario_root()
     names = (p.relative_to(root).with_suffix("").as_posix() for p in root.rglob("*.yaml"))
     return sorted(n for n in names if not n.startswith("."))

@@ -43,6 +43,11 @@ def get_recorder(request: Request) -> FrameRecorder | None:
     return recorder
 
 
+def get_view_secret(request: Request) -> bytes:
+    secret: bytes = request.app.state.view_secret
+    return secret
+
+
 def get_replays(request: Request) -> ReplayBuilder:
     replays: ReplayBuilder = request.app.state.replays
     return replays

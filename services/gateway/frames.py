@@ -16,16 +16,13 @@ import time
 from collections.abc import Callable
 
 import zenoh
-from pydantic import ValidationError
 
 from proto.keys import run_id_of_key, world_key
-from proto.messages import WorldFrame
+from proto.messages import WorldFrame, read_frame
 from services.gateway.frame_store import FrameStore
 
 log = logging.getLogger("rhtamp.gateway")
 
-# A frame of a scene at its object limit is ~30 kB; anything far larger is not a frame.
-MAX_FRAME_BYTES = 256 * 1024
 QUEUE_FRAMES = 4096
 BATCH_FRAMES = 256
 
@@ -38,7 +35,6 @@ class FrameRecorder:
         self._queue: queue.Queue[tuple[str, bytes] | None] = queue.Queue(QUEUE_FRAMES)
         self.dropped = 0
         self.rejected = 0
-        self._busy = threading.Event()
         self._thread = threading.Thread(target=self._work, name="frame-recorder", daemon=True)
         self._thread.start()
 
@@ -49,47 +45,42 @@ class FrameRecorder:
         except queue.Full:
             self.dropped += 1
 
-    def _frame(self, key: str, payload: bytes) -> WorldFrame | None:
-        run_id = run_id_of_key(key, "world")
-        if run_id is None or len(payload) > MAX_FRAME_BYTES:
-            return None
-        try:
-            frame = WorldFrame.model_validate_json(payload)
-        except ValidationError:
-            return None
-        return frame if frame.run_id == run_id and self._is_running(run_id) else None
-
     def _work(self) -> None:
-        while True:
-            item = self._queue.get()
-            if item is None:
-                return
-            self._busy.set()
-            batch: list[WorldFrame] = []
-            while item is not None:
-                frame = self._frame(*item)
-                if frame is None:
-                    self.rejected += 1
-                else:
-                    batch.append(frame)
-                if len(batch) >= BATCH_FRAMES:
-                    break
+        stop = False
+        while not stop:
+            items = [self._queue.get()]
+            while len(items) < BATCH_FRAMES:
                 try:
-                    item = self._queue.get_nowait()
+                    items.append(self._queue.get_nowait())
                 except queue.Empty:
                     break
+            stop = None in items
             try:
-                self._store.add(batch)
+                self._store_batch([i for i in items if i is not None])
             except Exception:  # a store error must not end the recorder
                 log.exception("frames not stored")
-            self._busy.clear()
-            if item is None:
-                return
+            finally:
+                for _ in items:
+                    self._queue.task_done()
+
+    def _store_batch(self, items: list[tuple[str, bytes]]) -> None:
+        running: dict[str, bool] = {}  # asked of the store once per run per batch
+        batch: list[WorldFrame] = []
+        for key, payload in items:
+            run_id = run_id_of_key(key, "world")
+            if run_id is not None and run_id not in running:
+                running[run_id] = self._is_running(run_id)
+            frame = read_frame(payload, run_id) if run_id and running[run_id] else None
+            if frame is None:
+                self.rejected += 1
+            else:
+                batch.append(frame)
+        self._store.add(batch)
 
     def wait_idle(self, timeout_s: float = 2.0) -> bool:
         """Wait until every frame offered so far is stored (or `timeout_s`); whether it is."""
         deadline = time.monotonic() + timeout_s
-        while not self._queue.empty() or self._busy.is_set():
+        while self._queue.unfinished_tasks:
             if time.monotonic() > deadline:
                 return False
             time.sleep(0.02)

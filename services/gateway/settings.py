@@ -16,6 +16,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from proto.keys import VIEWER_PORT
 from services.common.config import BusConfig
 
 
@@ -62,7 +63,9 @@ class GatewaySettings:
     call_timeout_s: float = 5.0
     # The viewer's address as the browser sees it: the console embeds its page.
     viewer_url: str = field(
-        default_factory=lambda: os.environ.get("RHTAMP_VIEWER_URL", "http://localhost:8080")
+        default_factory=lambda: os.environ.get(
+            "RHTAMP_VIEWER_URL", f"http://localhost:{VIEWER_PORT}"
+        )
     )
     # Without it the gateway signs with a secret of its own that no viewer holds: its
     # view links are then refused (a deployment without a viewer).

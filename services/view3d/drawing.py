@@ -7,12 +7,14 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+import pinocchio as pin
 
 from proto.messages import WorldFrame
-from proto.scene import Box, Pose, Scene
+from proto.scene import Box, MovableObject, Pose, Scene
+from services.geometry.transforms import pose_to_se3
 from services.view3d.robot_mesh import joint_configuration, robot_urdf
 
 if TYPE_CHECKING:
@@ -51,49 +53,21 @@ def colour(name: str) -> Rgb:
     return COLOURS.get(name, UNKNOWN_COLOUR)
 
 
+def wxyz_of(rotation: np.ndarray) -> np.ndarray:
+    """w, x, y, z of a rotation matrix (viser's quaternion order)."""
+    q = pin.Quaternion(rotation)
+    return np.array([q.w, q.x, q.y, q.z])
+
+
 def wxyz(pose: Pose) -> np.ndarray:
-    """The pose's roll, pitch, yaw (fixed axes x, y, z) as a w, x, y, z quaternion."""
-    r, p, y = (a / 2.0 for a in pose.rpy)
-    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    return np.array(
-        [
-            cr * cp * cy + sr * sp * sy,
-            sr * cp * cy - cr * sp * sy,
-            cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy,
-        ]
-    )
+    """The pose's orientation as a w, x, y, z quaternion."""
+    return wxyz_of(pose_to_se3(pose).rotation)
 
 
-def matrix(pose: Pose) -> np.ndarray:
-    """The pose as a 4x4 homogeneous transform (R = Rz(yaw) Ry(pitch) Rx(roll))."""
-    r, p, y = pose.rpy
-    cr, sr, cp, sp, cy, sy = np.cos(r), np.sin(r), np.cos(p), np.sin(p), np.cos(y), np.sin(y)
-    t = np.eye(4)
-    t[:3, :3] = [
-        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-        [-sp, cp * sr, cp * cr],
-    ]
-    t[:3, 3] = pose.xyz
-    return t
-
-
-def quaternion(rotation: np.ndarray) -> np.ndarray:
-    """w, x, y, z of a rotation matrix."""
-    m = rotation
-    w = np.sqrt(max(0.0, 1.0 + m[0, 0] + m[1, 1] + m[2, 2])) / 2.0
-    x = np.copysign(np.sqrt(max(0.0, 1.0 + m[0, 0] - m[1, 1] - m[2, 2])) / 2.0, m[2, 1] - m[1, 2])
-    y = np.copysign(np.sqrt(max(0.0, 1.0 - m[0, 0] + m[1, 1] - m[2, 2])) / 2.0, m[0, 2] - m[2, 0])
-    z = np.copysign(np.sqrt(max(0.0, 1.0 - m[0, 0] - m[1, 1] + m[2, 2])) / 2.0, m[1, 0] - m[0, 1])
-    return np.array([w, x, y, z])
-
-
-def tool_pose(object_pose: Pose, grasp: Pose) -> np.ndarray:
+def tool_pose(object_pose: Pose, grasp: Pose) -> pin.SE3:
     """The hand's pose (world) that holds an object at `object_pose` by `grasp` (the
     object's pose in the tool frame): T_world_tool = T_world_object * T_tool_object^-1."""
-    world: np.ndarray = matrix(object_pose) @ np.linalg.inv(matrix(grasp))
-    return world
+    return pose_to_se3(object_pose) * pose_to_se3(grasp).inverse()
 
 
 @dataclass(frozen=True)
@@ -101,7 +75,7 @@ class Targets:
     """What the window's bindings will do: objects placed at poses, hands at grasps."""
 
     placements: tuple[tuple[str, Pose], ...] = ()
-    grasps: tuple[tuple[str, np.ndarray], ...] = ()
+    grasps: tuple[tuple[str, pin.SE3], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -153,22 +127,9 @@ class SceneDrawing:
                 position=np.array(s.pose.xyz),
                 wxyz=wxyz(s.pose),
             )
-        self._objects: dict[str, object] = {}
-        for obj in scene.objects:
-            rgb = colour(obj.color)
-            g = obj.geometry
-            node = _object_node(obj.id)
-            if isinstance(g, Box):
-                handle: object = self._api.add_box(
-                    node, color=rgb, dimensions=np.array(g.size),
-                    position=np.array(obj.pose.xyz), wxyz=wxyz(obj.pose),
-                )
-            else:
-                handle = self._api.add_cylinder(
-                    node, radius=g.radius, height=g.height, color=rgb,
-                    position=np.array(obj.pose.xyz), wxyz=wxyz(obj.pose),
-                )
-            self._objects[obj.id] = handle
+        self._objects = {
+            obj.id: self._add_object(_object_node(obj.id), obj, obj.pose) for obj in scene.objects
+        }
         base = scene.robot.base
         self._api.add_frame(
             "/robot", show_axes=False, position=np.array(base.xyz), wxyz=wxyz(base)
@@ -179,6 +140,18 @@ class SceneDrawing:
         self._actuated = tuple(self._urdf.get_actuated_joint_names())
         self.look_at = np.array(base.xyz) + np.array(options.camera_look)
         self.camera = np.array(base.xyz) + np.array(options.camera_from)
+
+    def _add_object(self, name: str, obj: MovableObject, pose: Pose, **style: Any) -> object:
+        """`obj`'s shape in its colour at `pose` (with viser's `style` options)."""
+        g, rgb = obj.geometry, colour(obj.color)
+        at, turn = np.array(pose.xyz), wxyz(pose)
+        if isinstance(g, Box):
+            return self._api.add_box(
+                name, color=rgb, dimensions=np.array(g.size), position=at, wxyz=turn, **style
+            )
+        return self._api.add_cylinder(
+            name, radius=g.radius, height=g.height, color=rgb, position=at, wxyz=turn, **style
+        )
 
     def apply(self, frame: WorldFrame) -> None:
         """Robot and objects where `frame` has them; objects it omits stay put."""
@@ -220,34 +193,24 @@ class SceneDrawing:
     def mark_targets(self, targets: Targets) -> None:
         """Draw exactly `targets`: a ghost of each object where a place will put it, the
         hand's axes where a pick will hold it."""
-        if targets is self._shown_targets:  # the same event's (arrays do not compare)
+        if targets is self._shown_targets:  # the same event's (SE3s do not compare)
             return
         for handle in self._targets:
             handle.remove()  # type: ignore[attr-defined]
         self._targets, self._shown_targets = [], targets
         o = self.options
         for i, (object_id, pose) in enumerate(targets.placements):
-            if object_id not in self._objects:
-                continue
-            obj = self.scene.object(object_id)
-            g, name = obj.geometry, f"/next/place_{i}_{object_id}"
-            rgb, at, turn = colour(obj.color), np.array(pose.xyz), wxyz(pose)
-            if isinstance(g, Box):
-                ghost: object = self._api.add_box(
-                    name, color=rgb, dimensions=np.array(g.size), opacity=o.ghost_opacity,
-                    position=at, wxyz=turn, cast_shadow=False,
+            if object_id in self._objects:
+                ghost = self._add_object(
+                    f"/next/place_{i}_{object_id}", self.scene.object(object_id), pose,
+                    opacity=o.ghost_opacity, cast_shadow=False,
                 )
-            else:
-                ghost = self._api.add_cylinder(
-                    name, radius=g.radius, height=g.height, color=rgb,
-                    opacity=o.ghost_opacity, position=at, wxyz=turn, cast_shadow=False,
-                )
-            self._targets.append(ghost)
+                self._targets.append(ghost)
         for i, (object_id, tool) in enumerate(targets.grasps):
             self._targets.append(
                 self._api.add_frame(
                     f"/next/grasp_{i}_{object_id}", axes_length=o.grasp_axes_m,
-                    axes_radius=o.grasp_axes_m / 12.0, position=tool[:3, 3],
-                    wxyz=quaternion(tool[:3, :3]),
+                    axes_radius=o.grasp_axes_m / 12.0, position=tool.translation,
+                    wxyz=wxyz_of(tool.rotation),
                 )
             )

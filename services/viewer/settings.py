@@ -10,10 +10,9 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass, field
 
+from proto.keys import VIEWER_PORT
 from services.common.config import BusConfig
 from services.viewer.watch import DEFAULT_VIEWER, ViewerOptions
-
-DEFAULT_PORT = 8080
 
 
 @dataclass(frozen=True)
@@ -21,7 +20,7 @@ class ViewerSettings:
     bus: BusConfig = field(default_factory=BusConfig.from_env)
     host: str = "127.0.0.1"
     port: int = field(
-        default_factory=lambda: int(os.environ.get("RHTAMP_VIEWER_PORT", str(DEFAULT_PORT)))
+        default_factory=lambda: int(os.environ.get("RHTAMP_VIEWER_PORT", str(VIEWER_PORT)))
     )
     view_secret_file: str | None = field(
         default_factory=lambda: os.environ.get("RHTAMP_VIEW_SECRET_FILE") or None

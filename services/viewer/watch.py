@@ -18,9 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
-from pydantic import ValidationError
-
-from proto.messages import WorldFrame
+from proto.messages import MAX_FRAME_BYTES, WorldFrame, read_frame
 from proto.runs import RunEvent, RunHistory
 from proto.scene import Scene
 from services.common.view_tokens import ViewTokenError, verify
@@ -31,8 +29,6 @@ log = logging.getLogger("rhtamp.viewer")
 
 VIEW_PATH = "/view/"
 NOT_EXECUTING = "not executing here now (queued, or ended: its replay is on the console)"
-# A frame of a scene at its object limit is ~30 kB; anything far larger is not a frame.
-MAX_FRAME_BYTES = 256 * 1024
 
 
 class RunSource(Protocol):
@@ -145,6 +141,10 @@ class Watchers:
             stop = self.source.follow(run_id, lambda payload: self._offer(run_id, payload))
             with self._lock:
                 watch.stop = stop
+                # Its browsers may have left while the subscription was being declared.
+                orphaned = self._runs.get(run_id) is not watch
+            if orphaned:
+                stop()
         return run_id
 
     def leave(self, client_id: int) -> None:
@@ -162,7 +162,7 @@ class Watchers:
 
     def _offer(self, run_id: str, payload: bytes) -> None:
         # On Zenoh's thread: keep the newest payload only, parse nothing.
-        if len(payload) > MAX_FRAME_BYTES:
+        if len(payload) > MAX_FRAME_BYTES:  # kept unparsed: only its size is checked here
             return
         with self._lock:
             watch = self._runs.get(run_id)
@@ -191,15 +191,14 @@ class Watchers:
         with self._lock:
             payload, watch.latest = watch.latest, None
             seats = list(watch.seats.values())
-        if payload is not None:
-            try:
-                frame = WorldFrame.model_validate_json(payload)
-                if frame.run_id == watch.run_id:
-                    watch.frame = frame
-            except ValidationError:
-                log.warning("run %s: a frame that is not a WorldFrame", watch.run_id)
+        frame = read_frame(payload, watch.run_id) if payload is not None else None
+        if frame is not None:
+            watch.frame = frame
+        elif payload is not None:
+            log.warning("run %s: a payload on its world key that is not its frame", watch.run_id)
+        content = self._panel(watch)
         for seat in seats:
-            self._draw_seat(watch, seat, fresh=payload is not None)
+            self._draw_seat(watch, seat, content, fresh=frame is not None)
 
     def _read_history(self, watch: RunWatch) -> None:
         history = self.source.history(watch.run_id, watch.after)
@@ -233,7 +232,7 @@ class Watchers:
         elif ev.kind == "run_finished":
             watch.status = ev.message[:200]
 
-    def _draw_seat(self, watch: RunWatch, seat: _Seat, fresh: bool) -> None:
+    def _draw_seat(self, watch: RunWatch, seat: _Seat, content: str, fresh: bool) -> None:
         if watch.scene is not None and seat.drawing is None:
             seat.drawing = SceneDrawing(seat.browser, watch.scene)  # type: ignore[arg-type]
             camera = seat.browser.camera
@@ -244,7 +243,6 @@ class Watchers:
             seat.drawing.mark_targets(watch.targets)
             if fresh and watch.frame is not None:
                 seat.drawing.apply(watch.frame)
-        content = self._panel(watch)
         if content != seat.shown:
             seat.panel.content = seat.shown = content
 

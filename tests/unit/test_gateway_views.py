@@ -49,7 +49,7 @@ def test_the_console_is_served_with_a_policy_that_frames_only_the_viewer(tmp_pat
     assert "default-src 'self'" in policy and "frame-src http://cell-7:8080" in policy
     assert 'data-viewer-origin="http://cell-7:8080"' in page.text
     assert http.get("/console/console.js").status_code == 200
-    assert http.get("/console/../settings.py").status_code == 404
+    assert http.get("/console/%2e%2e/settings.py").status_code == 404
     names = http.get("/v1/scenarios", headers=auth()).json()["scenarios"]
     assert "clutter_table/15/problem_0" in names and all(not n.endswith(".yaml") for n in names)
     assert http.get("/v1/scenarios").status_code == 401

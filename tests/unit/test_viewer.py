@@ -130,10 +130,9 @@ def test_the_viewer_seats_a_browser_at_the_run_of_its_link_and_no_other() -> Non
 
 
 def test_the_window_targets_are_read_from_event_data_skipping_what_is_malformed() -> None:
-    import numpy as np
 
     from services.common.scenarios import load_scene
-    from services.view3d.drawing import matrix
+    from services.geometry.transforms import pose_to_se3
     from services.view3d.window import window_objects, window_targets
 
     scene = load_scene("clutter_table/15/problem_0")
@@ -154,7 +153,8 @@ def test_the_window_targets_are_read_from_event_data_skipping_what_is_malformed(
     ((held, tool),) = t.grasps
     assert held == b
     # The hand at `tool`, holding by `grasp`, has the object where it is.
-    assert np.allclose(tool @ matrix(Pose.model_validate(grasp)), matrix(Pose.model_validate(at)))
+    held_at = tool * pose_to_se3(Pose.model_validate(grasp))
+    assert held_at.isApprox(pose_to_se3(Pose.model_validate(at)))
     assert window_targets({}, scene).placements == ()
     assert window_objects([f"pick({a}, table)", f"place({b}, table)", "noop"], scene) == [a, b]
 

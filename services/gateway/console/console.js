@@ -67,7 +67,6 @@ async function loadScenarios() {
   for (const name of body.scenarios) {
     const opt = document.createElement("option");
     opt.value = name; opt.textContent = name;
-    if (name === "clutter_table/15/problem_0") opt.selected = true;
     select.appendChild(opt);
   }
 }

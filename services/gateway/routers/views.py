@@ -11,7 +11,7 @@ import time
 from typing import Annotated
 from urllib.parse import quote
 
-from fastapi import APIRouter, Depends, Request, Response
+from fastapi import APIRouter, Depends, Response
 from pydantic import BaseModel
 
 from proto.runs import RunEvent
@@ -19,7 +19,14 @@ from proto.scene import Scene
 from services.common.scenarios import ScenarioError, scene_for
 from services.common.view_tokens import VIEW_TOKEN_TTL_S, issue
 from services.gateway.auth import Principal, principal
-from services.gateway.deps import get_frames, get_recorder, get_replays, get_settings, get_store
+from services.gateway.deps import (
+    get_frames,
+    get_recorder,
+    get_replays,
+    get_settings,
+    get_store,
+    get_view_secret,
+)
 from services.gateway.errors import ApiError, responses
 from services.gateway.frame_store import FrameStore
 from services.gateway.frames import FrameRecorder
@@ -43,15 +50,15 @@ class ViewLink(BaseModel):
 @router.get("/{run_id}/view", response_model=ViewLink, responses=responses(401, 404))
 def view_link(
     run_id: str,
-    request: Request,
     store: Store,
     who: Who,
     settings: Annotated[GatewaySettings, Depends(get_settings)],
+    secret: Annotated[bytes, Depends(get_view_secret)],
 ) -> ViewLink:
     """A link to the run's live 3D view, valid for a few hours."""
     visible_run(store, run_id, who)
     now = time.time()
-    token = issue(request.app.state.view_secret, run_id, now, VIEW_TOKEN_TTL_S)
+    token = issue(secret, run_id, now, VIEW_TOKEN_TTL_S)
     base = settings.viewer_url.rstrip("/")
     ws = ("wss" if base.startswith("https") else "ws") + base[base.index(":"):]
     url = f"{base}/?websocket={quote(f'{ws}/view/{token}', safe='')}&hideViserLogo"
