@@ -20,14 +20,29 @@ from services.view3d.drawing import SceneDrawing, Targets
 
 @dataclass(frozen=True)
 class ReplayOptions:
-    # Frames closer than this in robot time are merged into the later one: a replay of
-    # a 15-minute run stays a few MB while every move is still drawn.
+    # At most one frame per this much robot time is played (the first of each): a
+    # denser feed is thinned, the simulator's own 10 per second are all kept.
     min_step_s: float = 0.1
     # Robot time between the last frame and the end of the playback bar.
     tail_s: float = 1.0
 
 
 DEFAULT_REPLAY = ReplayOptions()
+
+
+# Frame times are sums of physics steps: 24 steps of 1/240 s come out a hair under
+# 0.1 s about half the time, which must not count as "closer than min_step_s".
+_TIME_SLACK_S = 1e-6
+
+
+def frames_to_play(frames: Iterable[WorldFrame], min_step_s: float) -> list[WorldFrame]:
+    """`frames` in `seq` order, thinned to at most one per `min_step_s` of robot time."""
+    kept: list[WorldFrame] = []
+    for frame in sorted(frames, key=lambda f: f.seq):
+        if kept and frame.sim_time_s - kept[-1].sim_time_s < min_step_s - _TIME_SLACK_S:
+            continue
+        kept.append(frame)
+    return kept
 
 
 @dataclass(frozen=True)
@@ -63,7 +78,7 @@ class ReplayBuilder:
         title: str = "",
     ) -> str:
         """The HTML of a replay of `frames` (in order of `seq`) of a run of `scene`."""
-        ordered = sorted(frames, key=lambda f: f.seq)
+        played = frames_to_play(frames, self.options.min_step_s)
         with self._lock:
             server = self._viser()
             api = server.scene  # type: ignore[attr-defined]
@@ -77,10 +92,8 @@ class ReplayBuilder:
                     api.add_label("/title", title, position=(0.0, 0.0, 1.6))
                 pending = list(sorted(marks, key=lambda m: m.sim_time_s))
                 last_t: float | None = None
-                for frame in ordered:
+                for frame in played:
                     t = frame.sim_time_s
-                    if last_t is not None and t - last_t < self.options.min_step_s:
-                        continue
                     if last_t is not None:
                         recording.insert_sleep(max(0.0, t - last_t))
                     while pending and pending[0].sim_time_s <= t:

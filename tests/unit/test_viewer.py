@@ -186,3 +186,13 @@ def test_a_replay_draws_the_windows_targets_and_plays_the_frames() -> None:
         builder.close()
     embedded = html.split('window.__VISER_EMBED_DATA__="', 1)[1].split('"', 1)[0]
     assert len(base64.b64decode(embedded)) > 1000
+
+
+def test_a_replay_plays_every_frame_the_simulator_sends_and_thins_denser_feeds() -> None:
+    from services.view3d.replay import frames_to_play
+
+    dt = 1.0 / 240.0  # the simulator's frames: every 24 physics steps
+    sent = [WorldFrame(run_id="r", seq=k, sim_time_s=k * 24 * dt, q=[0.0]) for k in range(200)]
+    assert [f.seq for f in frames_to_play(reversed(sent), 0.1)] == list(range(200))
+    dense = [WorldFrame(run_id="r", seq=k, sim_time_s=k * 0.02, q=[0.0]) for k in range(50)]
+    assert [f.seq for f in frames_to_play(dense, 0.1)] == list(range(0, 50, 5))
