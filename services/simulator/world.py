@@ -128,6 +128,12 @@ class SimWorld(Perception):
     def _steps_for(self, seconds: float) -> int:
         return max(0, round(seconds / self.physics.dt))
 
+    def step_for(self, seconds: float) -> None:
+        """Step physics `seconds` of robot time with the last commands held (benchmarks:
+        clients/bench/frames.py)."""
+        for _ in range(self._steps_for(seconds)):
+            self._step()
+
     def _step(self) -> None:
         self._p.stepSimulation()
         self._steps += 1

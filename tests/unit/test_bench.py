@@ -341,3 +341,13 @@ def test_code_version_names_the_commit_or_nothing(tmp_path: Path) -> None:
     if (Path(__file__).resolve().parents[2] / ".git").exists():
         assert re.fullmatch(r"[0-9a-f]{12}(-dirty)?", code_version())
     assert code_version(tmp_path) == ""  # not a checkout
+
+
+def test_the_frame_bench_steps_a_real_world_and_counts_its_frames() -> None:
+    from clients.bench.frames import JsonSink, step_cost_us
+
+    sink = JsonSink()
+    assert step_cost_us("clutter_table/15/problem_0", sink, robot_s=1.0) > 0
+    assert sink.frames == 10  # 10 per second of robot time
+    assert sink.bytes / sink.frames > 1000  # the arm and 15 objects, as JSON
+    assert step_cost_us("clutter_table/15/problem_0", None, robot_s=0.5) > 0
