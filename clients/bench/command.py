@@ -254,10 +254,6 @@ def main(argv: list[str] | None = None) -> int:
         from clients.bench.ik import main as ik_main
 
         return ik_main(args[1:])
-    if args[:1] == ["frames"]:
-        from clients.bench.frames import main as frames_main
-
-        return frames_main(args[1:])
     if args[:1] == ["plan"]:
         from clients.bench.plan import main as plan_main
 

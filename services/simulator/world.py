@@ -130,7 +130,7 @@ class SimWorld(Perception):
 
     def step_for(self, seconds: float) -> None:
         """Step physics `seconds` of robot time with the last commands held (benchmarks:
-        clients/bench/frames.py)."""
+        services/simulator/frame_bench.py)."""
         for _ in range(self._steps_for(seconds)):
             self._step()
 

@@ -344,7 +344,7 @@ def test_code_version_names_the_commit_or_nothing(tmp_path: Path) -> None:
 
 
 def test_the_frame_bench_steps_a_real_world_and_counts_its_frames() -> None:
-    from clients.bench.frames import JsonSink, step_cost_us
+    from services.simulator.frame_bench import JsonSink, step_cost_us
 
     sink = JsonSink()
     assert step_cost_us("clutter_table/15/problem_0", sink, robot_s=1.0) > 0

@@ -1,12 +1,15 @@
-"""`rhtamp bench frames`: what world frames cost the simulator. Each scene's world is
-stepped in this process with the frame feed on (every frame taken and turned into JSON,
-as the bus publisher does) and off, alternately, and the per-step CPU times are printed
-side by side with the frame size (docs/decisions/0034-viewer-console-replays.md).
+"""`python -m services.simulator.frame_bench SCENARIO...`: what world frames cost the
+simulator. Each scenario's world is stepped in this process with the frame feed on
+(every frame taken and turned into JSON, as the bus publisher does) and off, alternately,
+and the per-step CPU times are printed side by side with the frame size
+(docs/decisions/0034-viewer-console-replays.md). It lives with the simulator because
+it drives the simulator's own world in-process.
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 
 from proto.messages import CreateWorld, WorldFrame
@@ -45,11 +48,9 @@ def step_cost_us(scenario: str, sink: JsonSink | None, robot_s: float) -> float:
 
 
 def main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="rhtamp bench frames", description=__doc__)
-    ap.add_argument(
-        "scenarios", nargs="*",
-        default=["clutter_table/15/problem_0", "clutter_table/40/problem_0"],
-    )
+    prog = "python -m services.simulator.frame_bench"
+    ap = argparse.ArgumentParser(prog=prog, description=__doc__)
+    ap.add_argument("scenarios", nargs="+", help="scenario names, e.g. from scenarios/")
     ap.add_argument("--robot-seconds", type=float, default=20.0, help="per measurement")
     ap.add_argument("--repeats", type=int, default=2, help="the best of this many is kept")
     args = ap.parse_args(argv)
@@ -68,3 +69,7 @@ def main(argv: list[str]) -> int:
             f"| {size:.0f} |"
         )
     return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
