@@ -28,7 +28,6 @@ from proto.scene import (
     Scene,
     Slot,
     Surface,
-    Tray,
 )
 from services.common.scenarios import dump_scene
 
@@ -231,9 +230,6 @@ SC_TABLES = (
 )
 SC_FRAMES = {"surface_1": "table_3", "table_1": "table_1", "table_2": "table_2"}
 SC_COLOURS = ("red", "green", "blue", "yellow")
-# The load plate on the Husky's top plate, behind the arm, in the base frame. The
-# reference gives no numbers for it: a 0.3 m square plate 0.3 m up, four places.
-SC_TRAY = Tray(pose=Pose(xyz=(-0.25, 0.0, 0.3)), size=(0.3, 0.3, 0.01), slots=4)
 
 
 def sort_clutter_scene(name: str, data: dict[str, object], source: str) -> Scene:
@@ -285,7 +281,7 @@ def sort_clutter_scene(name: str, data: dict[str, object], source: str) -> Scene
         name=name,
         source=source,
         domain="sort_clutter",
-        robot=RobotSpec(name="husky_ur5", base=Pose(), tray=SC_TRAY),
+        robot=RobotSpec(name="husky_ur5", base=Pose()),
         surfaces=surfaces,
         objects=objects,
         goal=Goal(on=goal),
@@ -303,7 +299,7 @@ def convert_sort_clutter(ref_file: Path, out_file: Path) -> None:
         data,
         source=(
             f"RH-TAMP authors' benchmark instance sort_clutter/{ref_file.name}; tables, "
-            "docks and frames from the reference README; the tray's size is not in the files"
+            "docks and frames from the reference README"
         ),
     )
     dump_scene(scene, out_file)

@@ -91,18 +91,11 @@ class MovableObject(_Strict):
     mass: Annotated[StrictFloat, Field(gt=0, le=1000.0)] = 0.05
 
 
-class Tray(_Strict):
-    """A load plate carried by a mobile base, posed in the base frame."""
-
-    pose: Pose
-    size: Vec3
-    slots: Annotated[int, Field(ge=1, le=16)] = 4
-
-
 class RobotSpec(_Strict):
     name: Literal["panda", "ur5", "husky_ur5"] = "panda"
+    # For a mobile manipulator, the base frame's pose on the floor; its tray and
+    # footprint are the robot's hardware (services.common.robots), not the scene's.
     base: Pose = Pose()
-    tray: Tray | None = None
 
 
 class Goal(_Strict):

@@ -1,19 +1,13 @@
 schema_version: rhtamp.v1
 name: sort_clutter/8_cylinders
 source: RH-TAMP authors' benchmark instance sort_clutter/final.yaml; tables, docks
-  and frames from the reference README; the tray's size is not in the files
+  and frames from the reference README
 domain: sort_clutter
 robot:
   name: husky_ur5
   base:
     xyz: [0.0, 0.0, 0.0]
     rpy: [0.0, 0.0, 0.0]
-  tray:
-    pose:
-      xyz: [-0.25, 0.0, 0.3]
-      rpy: [0.0, 0.0, 0.0]
-    size: [0.3, 0.3, 0.01]
-    slots: 4
 surfaces:
 - id: table_1
   kind: table

@@ -65,6 +65,38 @@ class ParallelGripper:
         return self.coupling_length + self.pad_centre
 
 
+def pybullet_data_dir() -> Path:
+    """The folder of the pybullet_data wheel (the Husky's URDF and meshes)."""
+    import pybullet_data  # a data-only package: no physics engine is loaded
+
+    return Path(pybullet_data.getDataPath())
+
+
+@dataclass(frozen=True)
+class MobileBase:
+    """A wheeled base carrying an arm and a tray, driven as a rigid body in the plane.
+
+    Frames: the base frame is the file's root link on the floor, x forward, z up; the
+    scene's `robot.base` is its pose in the world. Every link of the file is renamed
+    `<link_prefix>_<name>` so it cannot clash with the arm's own names.
+    """
+
+    urdf: str  # relative to pybullet_data_dir()
+    link_prefix: str
+    mount_link: str  # the file's link the arm and the tray are fixed to
+    arm_mount: Vec3  # the arm root's origin in the base frame (the arm's yaw is the base's)
+    tray_centre: Vec3  # the tray plate's top face centre in the base frame
+    tray_size: Vec3  # x, y, thickness
+    tray_rim: float  # m, the height of the wall round the tray's edge
+    tray_capacity: int  # cylinders it carries at once
+    footprint: tuple[float, float]  # length, width (m): the floor outline, bumpers and wheels
+    max_speed: float  # m/s forward or back
+    max_yaw_rate: float  # rad/s
+    max_acceleration: float  # m/s^2
+    max_yaw_acceleration: float  # rad/s^2
+    chassis_mass: float  # kg, the whole base as one body in the simulator
+
+
 @dataclass(frozen=True)
 class RobotFacts:
     name: str
@@ -81,6 +113,8 @@ class RobotFacts:
     max_acceleration: tuple[float, ...]
     # A gripper modelled by this project, for an arm URDF that has none.
     gripper: ParallelGripper | None = None
+    # The wheeled base the arm stands on, for a mobile manipulator.
+    mobile: MobileBase | None = None
 
 
 PANDA = RobotFacts(
@@ -166,7 +200,53 @@ UR5 = RobotFacts(
     gripper=ROBOTIQ_2F85_LIKE,
 )
 
-ROBOTS: dict[str, RobotFacts] = {"panda": PANDA, "ur5": UR5}
+# Clearpath's Husky from pybullet_data. Every body part collides as the box of its own
+# mesh (the chassis box in the file stands 3.4 cm above the chassis mesh, so a tray on
+# the plate would sit inside it), wheels as the file's cylinders; the user rail's top,
+# 0.391 m off the floor, is where the arm and the tray stand
+# (docs/decisions/0035-husky-ur5.md).
+HUSKY = MobileBase(
+    urdf="husky/husky.urdf",
+    link_prefix="husky",
+    mount_link="base_link",
+    # Forward of the plate's centre, so the arm reaches over the front bumper to a
+    # table and back over the plate to the tray.
+    arm_mount=(0.25, 0.0, 0.391),
+    tray_centre=(-0.25, 0.0, 0.401),
+    tray_size=(0.3, 0.3, 0.01),
+    tray_rim=0.03,
+    tray_capacity=4,  # the paper's (section 6.1.3)
+    footprint=(0.986, 0.686),
+    # The RH-TAMP authors' navigation limits (their move_base settings).
+    max_speed=0.5,
+    max_yaw_rate=1.0,
+    # A free-standing cylinder of radius r with its centre of mass h up tips at an
+    # acceleration of g r / h: 1.47 m/s^2 for the benchmark's 0.03 x 0.2 m cylinders;
+    # these stay below it at the tray's far corner, yaw included.
+    max_acceleration=0.8,
+    max_yaw_acceleration=1.5,
+    chassis_mass=50.0,  # the Husky's datasheet mass
+)
+
+HUSKY_UR5 = RobotFacts(
+    name="husky_ur5",
+    urdf=UR5.urdf,
+    srdf=UR5.srdf,
+    arm_joints=UR5.arm_joints,
+    finger_joints=UR5.finger_joints,
+    tool_frame=UR5.tool_frame,
+    # Stowed for driving: the upper arm up and back, the hand pointing down 0.18 m
+    # above the plate, inside the footprint and off the tray, so navigation plans the
+    # footprint alone; the same elbow-up, wrist-down branch as the UR5's home.
+    home=(0.0, -2.5, 2.3, -1.3708, -1.570796, -1.570796),
+    finger_open=UR5.finger_open,
+    finger_closed=UR5.finger_closed,
+    max_acceleration=UR5.max_acceleration,
+    gripper=ROBOTIQ_2F85_LIKE,
+    mobile=HUSKY,
+)
+
+ROBOTS: dict[str, RobotFacts] = {"panda": PANDA, "ur5": UR5, "husky_ur5": HUSKY_UR5}
 
 
 def robot_facts(name: str) -> RobotFacts:

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from services.common.robot_models import resolve_packages, resolved_urdf, urdf_path
+from services.common.robot_models import resolved_urdf, urdf_path
 from services.common.robots import RobotFacts
+from services.common.urdf_xml import resolve_packages
 
 
 def patched_urdf_text(robot: RobotFacts) -> str:

@@ -126,8 +126,9 @@ def search_path() -> Path:
     return path
 
 
-def run(domain: str, problem: str, timeout_s: float) -> DownwardResult:
-    """Solve one PDDL problem with the FF configuration within `timeout_s` wall seconds.
+def run(domain: str, problem: str, timeout_s: float, search: str = SEARCH) -> DownwardResult:
+    """Solve one PDDL problem with `search` (the FF configuration unless a domain names
+    its own) within `timeout_s` wall seconds.
 
     The two components are run as the driver runs them (the translator, then the
     search binary on its output, each within `MEMORY_BYTES`), without the driver: the
@@ -162,14 +163,15 @@ def run(domain: str, problem: str, timeout_s: float) -> DownwardResult:
             raise DownwardError(
                 f"Fast Downward's translator exited with code {code}:\n{_tail(translated)}"
             )
-        return _search(work, sas_file, plan_file, start, timeout_s, translated)
+        return _search(work, sas_file, plan_file, start, timeout_s, translated, search)
 
 
 def _search(
-    work: Path, sas_file: Path, plan_file: Path, start: float, timeout_s: float, translated: str
+    work: Path, sas_file: Path, plan_file: Path, start: float, timeout_s: float,
+    translated: str, search: str,
 ) -> DownwardResult:
     remaining = max(0.05, timeout_s - (time.perf_counter() - start))
-    cmd = [*_die_with_parent(), str(search_path()), "--search", SEARCH,
+    cmd = [*_die_with_parent(), str(search_path()), "--search", search,
            "--internal-plan-file", str(plan_file)]
     with open(sas_file, "rb") as task:
         proc = subprocess.Popen(

@@ -190,7 +190,6 @@ def test_committed_scenes_match_the_reference_files(tmp_path: Path) -> None:
 def test_sort_clutter_scene_tables_docks_and_goal() -> None:
     scene = load_scene("sort_clutter/8_cylinders")
     assert scene.domain == "sort_clutter" and scene.robot.name == "husky_ur5"
-    assert scene.robot.tray is not None
     tables = {s.id: s for s in scene.surfaces}
     assert sorted(tables) == ["table_1", "table_2", "table_3"]
     for s in tables.values():

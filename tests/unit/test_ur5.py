@@ -19,7 +19,8 @@ from pybullet_utils.bullet_client import BulletClient
 from proto.messages import Action, CheckRequest, CreateWorld, ExecuteRequest, RunRef, Trajectory
 from proto.messages import WorldState as State
 from proto.scene import Cylinder, Goal, MovableObject, Pose, RobotSpec, Scene
-from services.common.robot_models import gripper_links, urdf_path
+from services.common.gripper_model import gripper_links
+from services.common.robot_models import urdf_path
 from services.common.robots import UR5, ParallelGripper, robot_facts
 from services.common.scenarios import load_scene
 from services.geometry import grasps

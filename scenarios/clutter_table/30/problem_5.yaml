@@ -7,7 +7,6 @@ robot:
   base:
     xyz: [0.0, 0.0, 0.0]
     rpy: [0.0, 0.0, 0.0]
-  tray: null
 surfaces:
 - id: table
   kind: table

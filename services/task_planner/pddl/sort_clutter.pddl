@@ -1,0 +1,130 @@
+; Sort Clutter mobile manipulation domain (RH-TAMP paper, sections 5.1.2 and 6.1.3):
+; a base that drives between stations (the tables), an arm that picks and places near
+; the station the base stands at, and a tray on the base that carries up to its
+; capacity of objects between stations.
+;
+; Message fact       ->  PDDL
+;   on(a, b)               (on a b)          movable a stands on station or slot b
+;   inHand(a)              (in-hand a)       the gripper holds a
+;   obstructs(o, x)        (obstructs o x)   o blocks reaching object, station or slot x
+;   near(t)                (near t)          the base stands where the arm works on t
+;   loaded(a)              (loaded a)        a rides in the tray
+;   within(s, t)           (within s t)      slot s lies on station t
+;   station(t)             t is typed `station` (static; the other surfaces are slots)
+; Objects of a PlanRequest are typed `movable`. A station (a table) holds many objects
+; (pick/place), a slot one (stack/unstack), as in the Non-Monotonic domain.
+; Bookkeeping that problem.py derives from the request: (hand-empty) iff no inHand
+; fact; (lost) iff no near fact (the base stands at no station, as at the start);
+; (free s) for each slot s with nothing on it; the tray's fill as (tray-count nK) over
+; the counts n0..nC (C the request's tray capacity) chained by (succ nK nK+1); the
+; functions (travel a b) and (approach b) from the request's travel times. Plans name
+; load and unload by their object alone.
+;
+; Costs are estimated robot time in tenths of a second: a drive costs its travel time,
+; every arm action 30 (the ~3 s of a pick or place). So the planner trades drives for
+; arm moves at their real price and uses the tray to drive less.
+;
+; A tray fill counter rather than tray places: the objects in the tray are
+; interchangeable, and numbered places multiplied the states the search visits.
+(define (domain sort-clutter)
+  (:requirements :typing :negative-preconditions :existential-preconditions
+                 :conditional-effects :action-costs)
+  (:types movable support count - thing
+          station slot - support)
+  (:predicates
+    (on ?a - movable ?b - support)
+    (in-hand ?a - movable)
+    (hand-empty)
+    (free ?s - slot)
+    (obstructs ?o - movable ?x - thing)
+    (near ?t - station)
+    (lost)
+    (within ?s - slot ?t - station)
+    (loaded ?a - movable)
+    (tray-count ?n - count)
+    (succ ?n ?m - count))
+  (:functions
+    (total-cost) - number
+    (travel ?from ?to - station) - number
+    (approach ?to - station) - number)
+
+  (:action navigate
+    :parameters (?from ?to - station)
+    :precondition (and (near ?from) (hand-empty) (not (near ?to)))
+    :effect (and (not (near ?from)) (near ?to)
+                 (increase (total-cost) (travel ?from ?to))))
+
+  ; The first drive, from wherever the base stands (at no station).
+  (:action approach
+    :parameters (?to - station)
+    :precondition (and (lost) (hand-empty))
+    :effect (and (not (lost)) (near ?to)
+                 (increase (total-cost) (approach ?to))))
+
+  (:action pick
+    :parameters (?a - movable ?t - station)
+    :precondition (and (on ?a ?t)
+                       (hand-empty)
+                       (near ?t)
+                       (not (exists (?o - movable) (obstructs ?o ?a))))
+    :effect (and (in-hand ?a)
+                 (not (hand-empty))
+                 (not (on ?a ?t))
+                 ; once lifted away, a blocks nothing it used to block
+                 (forall (?x - thing) (not (obstructs ?a ?x)))
+                 (increase (total-cost) 30)))
+
+  (:action place
+    :parameters (?a - movable ?t - station)
+    :precondition (and (in-hand ?a)
+                       (near ?t)
+                       (not (exists (?o - movable) (obstructs ?o ?t))))
+    :effect (and (not (in-hand ?a))
+                 (hand-empty)
+                 (on ?a ?t)
+                 (increase (total-cost) 30)))
+
+  (:action unstack
+    :parameters (?a - movable ?s - slot)
+    :precondition (and (on ?a ?s)
+                       (hand-empty)
+                       (exists (?t - station) (and (near ?t) (within ?s ?t)))
+                       (not (exists (?o - movable) (obstructs ?o ?a))))
+    :effect (and (in-hand ?a)
+                 (not (hand-empty))
+                 (not (on ?a ?s))
+                 (free ?s)
+                 (forall (?x - thing) (not (obstructs ?a ?x)))
+                 (increase (total-cost) 30)))
+
+  (:action stack
+    :parameters (?a - movable ?s - slot)
+    :precondition (and (in-hand ?a)
+                       (free ?s)
+                       (exists (?t - station) (and (near ?t) (within ?s ?t)))
+                       (not (exists (?o - movable) (obstructs ?o ?s))))
+    :effect (and (not (in-hand ?a))
+                 (hand-empty)
+                 (on ?a ?s)
+                 (not (free ?s))
+                 (increase (total-cost) 30)))
+
+  (:action load
+    :parameters (?a - movable ?n ?m - count)
+    :precondition (and (in-hand ?a) (tray-count ?n) (succ ?n ?m))
+    :effect (and (not (in-hand ?a))
+                 (hand-empty)
+                 (loaded ?a)
+                 (not (tray-count ?n))
+                 (tray-count ?m)
+                 (increase (total-cost) 30)))
+
+  (:action unload
+    :parameters (?a - movable ?m ?n - count)
+    :precondition (and (loaded ?a) (hand-empty) (tray-count ?m) (succ ?n ?m))
+    :effect (and (in-hand ?a)
+                 (not (hand-empty))
+                 (not (loaded ?a))
+                 (not (tray-count ?m))
+                 (tray-count ?n)
+                 (increase (total-cost) 30))))
