@@ -86,6 +86,15 @@ class Action(Message):
         return f"{self.name}({', '.join(self.args)})"
 
 
+class Travel(Message):
+    """The estimated time a mobile base takes to drive to station `target`, from
+    station `source`, or from where it stands now when `source` is None."""
+
+    source: str | None = None
+    target: str
+    seconds: Annotated[float, Field(ge=0, le=3600)]
+
+
 class PlanRequest(Message):
     domain: Literal["clutter", "non_monotonic", "sort_clutter"] = "clutter"
     objects: list[str]
@@ -93,6 +102,10 @@ class PlanRequest(Message):
     init: list[Fact]
     goal: list[Fact]
     timeout_s: Annotated[float, Field(gt=0, le=600)] = 10.0
+    # For a mobile manipulator's domain (sort_clutter): what the tray carries at once,
+    # and the drives between its stations.
+    tray_capacity: Annotated[int, Field(ge=0, le=16)] = 0
+    travel: Annotated[list[Travel], Field(max_length=2500)] = []
 
 
 class PlanReply(Message):

@@ -8,20 +8,27 @@ from proto.messages import Action, PlanReply, PlanRequest
 from services.task_planner import downward
 from services.task_planner.problem import PddlProblem, build_problem
 
-# Action names as each domain file spells them; the plan uses the same names.
-ACTIONS = frozenset({"pick", "place", "stack", "unstack"})
+# Action names as the domain files spell them; a domain may rename its own
+# (`DomainSpec.renamed`) into the shared vocabulary.
+ACTIONS = frozenset({"pick", "place", "stack", "unstack", "navigate", "approach", "load",
+                     "unload"})
 
 
 def _to_action(step: downward.PlanStep, problem: PddlProblem) -> Action:
     if step.name not in ACTIONS:
         raise downward.DownwardError(f"plan step {step.name!r} is not an action of the domains")
+    kept = problem.spec.kept_args.get(step.name, tuple(range(len(step.args))))
     try:
-        args = [problem.ids[a] for a in step.args]
+        args = [problem.ids[step.args[k]] for k in kept]
+    except IndexError:
+        raise downward.DownwardError(
+            f"plan step {step.name} has {len(step.args)} arguments, fewer than the domain's"
+        ) from None
     except KeyError as exc:
         raise downward.DownwardError(
             f"plan step {step.name} names {exc.args[0]!r}, which the request does not"
         ) from None
-    return Action(name=step.name, args=args)
+    return Action(name=problem.spec.renamed.get(step.name, step.name), args=args)
 
 
 def solve(request: PlanRequest) -> PlanReply:
@@ -32,6 +39,6 @@ def solve(request: PlanRequest) -> PlanReply:
     """
     start = time.perf_counter()
     problem = build_problem(request)
-    result = downward.run(problem.domain, problem.problem, request.timeout_s)
+    result = downward.run(problem.domain, problem.problem, request.timeout_s, problem.spec.search)
     plan = [_to_action(step, problem) for step in result.plan]
     return PlanReply(status=result.status, plan=plan, elapsed_s=time.perf_counter() - start)

@@ -8,16 +8,18 @@ so a PDDL file read while debugging still shows the real ids.
 
 from __future__ import annotations
 
+import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from importlib import resources
 from typing import Literal
 
 from proto.messages import Fact, PlanRequest
+from services.task_planner.downward import SEARCH
 
 # What an argument position accepts: a movable object, a surface (any support, slots
-# included), a slot only, or either an object or a surface.
-ArgKind = Literal["object", "surface", "slot", "thing"]
+# and stations included), a slot only, a station only, or an object or a surface.
+ArgKind = Literal["object", "surface", "slot", "station", "thing"]
 
 
 @dataclass(frozen=True)
@@ -32,6 +34,17 @@ class DomainSpec:
     file: str
     pddl_name: str
     facts: dict[str, FactSpec]
+    # A surface named by the typing fact gets its name as PDDL type; the others get
+    # `default_type`.
+    typing_fact: str | None = None
+    default_type: str = "surface"
+    search: str = SEARCH
+    # A mobile base's domain: action costs, the tray's fill and the base's place.
+    mobile: bool = False
+    # How a plan step becomes an action: its name in the shared vocabulary and the
+    # PDDL arguments it keeps (all when absent).
+    renamed: dict[str, str] = field(default_factory=dict)
+    kept_args: dict[str, tuple[int, ...]] = field(default_factory=dict)
 
 
 _ON = FactSpec("on", ("object", "surface"))
@@ -57,8 +70,40 @@ DOMAINS: dict[str, DomainSpec] = {
             # the PDDL type of s, not an atom.
             "slot": FactSpec("slot", ("surface",), static=True),
         },
+        typing_fact="slot",
+    ),
+    "sort_clutter": DomainSpec(
+        file="sort_clutter.pddl",
+        pddl_name="sort-clutter",
+        facts={
+            "on": _ON,
+            "inHand": _IN_HAND,
+            "obstructs": _OBSTRUCTS,
+            "near": FactSpec("near", ("station",)),
+            "loaded": FactSpec("loaded", ("object",)),
+            "within": FactSpec("within", ("slot", "station")),
+            # `station(t)` marks surface t as a table the base drives to; every other
+            # surface is a one-object slot.
+            "station": FactSpec("station", ("surface",), static=True),
+        },
+        typing_fact="station",
+        default_type="slot",
+        # Weighted A* (w = 2) on FF without preferred operators: on 4-12 cylinders it
+        # needs about half the drives the greedy FF search takes, in under a second
+        # (docs/decisions/0036-sort-clutter-domain.md).
+        search="eager_wastar([ff()], w=2)",
+        mobile=True,
+        renamed={"approach": "navigate"},
+        # The station a slot lies on, and the tray's counts, are the planner's own.
+        kept_args={"navigate": (1,), "approach": (0,), "stack": (0, 1), "unstack": (0, 1),
+                   "load": (0,), "unload": (0,)},
     ),
 }
+
+# Deciseconds: Fast Downward's action costs are integers. A drive with no estimate in
+# the request is priced as this many seconds.
+COST_UNIT_S = 0.1
+DEFAULT_TRAVEL_S = 10.0
 
 _PDDL_NAME = re.compile(r"[A-Za-z][A-Za-z0-9_-]*\Z")
 
@@ -68,6 +113,7 @@ class PddlProblem:
     domain: str
     problem: str
     ids: dict[str, str]  # lowercased PDDL name -> the id as the request spells it
+    spec: DomainSpec
 
 
 def domain_spec(domain: str) -> DomainSpec:
@@ -103,8 +149,7 @@ def _check_fact(
     fact: Fact,
     spec: DomainSpec,
     objects: set[str],
-    surfaces: set[str],
-    slots: set[str],
+    types: dict[str, str],
 ) -> FactSpec:
     fs = spec.facts.get(fact.name)
     if fs is None:
@@ -120,15 +165,18 @@ def _check_fact(
     for j, (arg, kind) in enumerate(zip(fact.args, fs.kinds, strict=True)):
         ok = {
             "object": arg in objects,
-            "surface": arg in surfaces,
-            "slot": arg in slots,
-            "thing": arg in objects or arg in surfaces,
+            "surface": arg in types,
+            "slot": types.get(arg) == "slot",
+            "station": types.get(arg) == "station",
+            "thing": arg in objects or arg in types,
         }[kind]
         if not ok:
+            marked = f"marked {spec.typing_fact}(...) in init"
             where = {
                 "object": "objects",
                 "surface": "surfaces",
-                "slot": "the surfaces marked slot(...) in init",
+                "slot": f"the surfaces {marked if spec.typing_fact == 'slot' else 'not ' + marked}",
+                "station": f"the surfaces {marked}",
                 "thing": "objects or surfaces",
             }[kind]
             raise ValueError(f"{field}.args[{j}]: {arg!r} is not in {where}")
@@ -139,26 +187,62 @@ def _atom(fs: FactSpec, args: list[str]) -> str:
     return f"({fs.pddl} {' '.join(a.lower() for a in args)})"
 
 
+def _surface_types(request: PlanRequest, spec: DomainSpec, objects: set[str]) -> dict[str, str]:
+    """Each surface's PDDL type: its typing fact's name if init marks it, else the
+    domain's default (checked before any other fact: they depend on it)."""
+    types = dict.fromkeys(request.surfaces, spec.default_type)
+    untyped = dict.fromkeys(request.surfaces, "surface")
+    for i, fact in enumerate(request.init):
+        if fact.name == spec.typing_fact:
+            _check_fact(f"init[{i}]", fact, spec, objects, untyped)
+            types[fact.args[0]] = fact.name
+    return types
+
+
+def _mobile_atoms(request: PlanRequest, types: dict[str, str], init: list[str]) -> list[str]:
+    """The bookkeeping of a mobile base's domain: where the base is, the tray's fill,
+    the drives' costs (see the domain file)."""
+    stations = [s for s in request.surfaces if types[s] == "station"]
+    atoms = [] if any(a.startswith("(near ") for a in init) else ["(lost)"]
+    loaded = sum(a.startswith("(loaded ") for a in init)
+    if loaded > request.tray_capacity:
+        raise ValueError(
+            f"init: {loaded} objects loaded, over tray_capacity {request.tray_capacity}"
+        )
+    atoms.append(f"(tray-count n{loaded})")
+    atoms += [f"(succ n{k} n{k + 1})" for k in range(request.tray_capacity)]
+    atoms.append("(= (total-cost) 0)")
+    given: dict[tuple[str | None, str], float] = {}
+    for i, travel in enumerate(request.travel):
+        for end, name in (("source", travel.source), ("target", travel.target)):
+            if name is not None and types.get(name) != "station":
+                raise ValueError(f"travel[{i}].{end}: {name!r} is not a station")
+        given[(travel.source, travel.target)] = travel.seconds
+    default = max(given.values(), default=DEFAULT_TRAVEL_S)
+
+    def cost(source: str | None, target: str) -> int:
+        return math.ceil(given.get((source, target), default) / COST_UNIT_S - 1e-9)
+
+    for b in stations:
+        atoms.append(f"(= (approach {b.lower()}) {cost(None, b)})")
+        atoms += [f"(= (travel {a.lower()} {b.lower()}) {cost(a, b)})" for a in stations if a != b]
+    return atoms
+
+
 def build_problem(request: PlanRequest) -> PddlProblem:
     """The domain and problem text for `request`; ValueError names any bad field."""
     spec = domain_spec(request.domain)
     seen: dict[str, str] = {}
     _check_ids("objects", request.objects, seen)
     _check_ids("surfaces", request.surfaces, seen)
-    objects, surfaces = set(request.objects), set(request.surfaces)
-
-    # Slots first: leaveClear and typing depend on them wherever they appear in init.
-    slots: set[str] = set()
-    for i, fact in enumerate(request.init):
-        if fact.name == "slot" and "slot" in spec.facts:
-            _check_fact(f"init[{i}]", fact, spec, objects, surfaces, slots)
-            slots.add(fact.args[0])
+    objects = set(request.objects)
+    types = _surface_types(request, spec, objects)
 
     init: list[str] = []
     held: str | None = None
     occupied: set[str] = set()
     for i, fact in enumerate(request.init):
-        fs = _check_fact(f"init[{i}]", fact, spec, objects, surfaces, slots)
+        fs = _check_fact(f"init[{i}]", fact, spec, objects, types)
         if fact.name == "inHand":
             if held is not None and held != fact.args[0]:
                 raise ValueError(
@@ -173,16 +257,21 @@ def build_problem(request: PlanRequest) -> PddlProblem:
     # domain files for why).
     if held is None:
         init.append("(hand-empty)")
-    init += [f"(free {s.lower()})" for s in request.surfaces if s in slots and s not in occupied]
+    init += [f"(free {s.lower()})" for s in request.surfaces
+             if types[s] == "slot" and s not in occupied]
+    if spec.mobile:
+        init += _mobile_atoms(request, types, init)
     goal: list[str] = []
     for i, fact in enumerate(request.goal):
-        fs = _check_fact(f"goal[{i}]", fact, spec, objects, surfaces, slots)
+        fs = _check_fact(f"goal[{i}]", fact, spec, objects, types)
         if fs.static:
             raise ValueError(f"goal[{i}].name: {fact.name!r} is static and cannot be a goal")
         goal.append(_atom(fs, fact.args))
 
     declared = [f"{o.lower()} - movable" for o in request.objects]
-    declared += [f"{s.lower()} - {'slot' if s in slots else 'surface'}" for s in request.surfaces]
+    declared += [f"{s.lower()} - {types[s]}" for s in request.surfaces]
+    if spec.mobile:
+        declared += [f"n{k} - count" for k in range(request.tray_capacity + 1)]
     # dict.fromkeys: drop repeated facts but keep the request's order (determinism).
     lines = [
         "(define (problem request)",
@@ -195,7 +284,10 @@ def build_problem(request: PlanRequest) -> PddlProblem:
         "  )",
         "  (:goal (and",
         *(f"    {a}" for a in dict.fromkeys(goal)),
-        "  )))",
+        "  ))",
+        *(["  (:metric minimize (total-cost))"] if spec.mobile else []),
+        ")",
     ]
     ids = {ident.lower(): ident for ident in [*request.objects, *request.surfaces]}
-    return PddlProblem(domain=domain_text(request.domain), problem="\n".join(lines) + "\n", ids=ids)
+    return PddlProblem(domain=domain_text(request.domain), problem="\n".join(lines) + "\n",
+                       ids=ids, spec=spec)

@@ -13,7 +13,7 @@ import pytest
 
 from proto.messages import Action, Fact, PlanReply, PlanRequest
 from services.task_planner import downward, solve
-from services.task_planner.problem import build_problem
+from services.task_planner.problem import build_problem, domain_spec
 from services.task_planner.translator import WarmTranslator, warm_translator
 
 
@@ -192,9 +192,8 @@ def test_bad_ids_raise_value_error_naming_the_field(
 
 
 def test_domain_without_a_pddl_file_is_rejected() -> None:
-    request = PlanRequest(domain="sort_clutter", objects=[], surfaces=["table"], init=[], goal=[])
-    with pytest.raises(ValueError, match="^domain:"):
-        solve(request)
+    with pytest.raises(ValueError, match="^domain: no PDDL domain for 'kitchen'"):
+        domain_spec("kitchen")
 
 
 # ---------------------------------------------------------------- Fast Downward wrapper
