@@ -12,7 +12,7 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 import ompl.base as ob
@@ -34,6 +34,8 @@ from services.motion_planner.smoothing import (
 
 # The defaults of `solve` and `plan_path` are the planner's (MotionPlannerOptions).
 _DEFAULTS = DEFAULT_OPTIONS
+
+T = TypeVar("T")
 
 PlanStatus = Literal[
     "direct", "solved", "overhead", "invalid_start", "invalid_goal", "timeout", "unverified"
@@ -149,7 +151,7 @@ def solve(
             return outcome(None, "unverified", raw_count,
                            f"no path found passed the dense check at {check_step:g} rad")
         found = _rrt_connect(counter, lo, hi, q0, q1, spent,
-                             _ompl_seed(seed, rounds), resolution / 2**rounds, simplify_rounds)
+                             ompl_seed(seed, rounds), resolution / 2**rounds, simplify_rounds)
         rounds += 1
         if found is None:
             if rounds > 1:
@@ -198,6 +200,48 @@ def _rrt_connect(
     def stop() -> bool:
         return bool(failure) or spent()
 
+    def search() -> tuple[list[Vector], list[Vector]] | None:
+        space = ob.RealVectorStateSpace(n)
+        bounds = ob.RealVectorBounds(n)
+        for i in range(n):
+            bounds.setLow(i, float(lo[i]))
+            bounds.setHigh(i, float(hi[i]))
+        space.setBounds(bounds)
+        setup = og.SimpleSetup(space)
+        setup.setStateValidityChecker(check)
+        si = setup.getSpaceInformation()
+        si.setStateValidityCheckingResolution(resolution)
+        setup.setPlanner(og.RRTConnect(si))
+        setup.setStartAndGoalStates(_state(space, q0), _state(space, q1))
+        setup.solve(ob.PlannerTerminationCondition(stop))
+        if failure:
+            raise failure[0]
+        if not setup.haveExactSolutionPath():
+            return None
+        solution = setup.getSolutionPath()
+        raw = _states(solution, n)
+        reduced = og.PathGeometric(solution)
+        # Vertex reduction and collapsing only: OMPL's B-spline smoothing would add
+        # many vertices, and the trajectory stops at every vertex.
+        simplifier = og.PathSimplifier(si)
+        for _ in range(simplify_rounds):
+            if not simplifier.reduceVertices(reduced):
+                break
+        simplifier.collapseCloseVertices(reduced)
+        if failure:
+            raise failure[0]
+        return raw, _states(reduced, n)
+
+    found = ompl_query(ompl_seed, search)
+    if found is None:
+        return None
+    raw, simplified = found
+    return raw, drop_redundant_waypoints(simplified)
+
+
+def ompl_query(ompl_seed: int, search: Callable[[], T]) -> T:
+    """`search()` run under the process-wide OMPL lock with OMPL's seed set first, so
+    the samples it draws depend on `ompl_seed` alone (a positive 31-bit int)."""
     with _OMPL_LOCK:
         level = ou.getLogLevel()
         ou.setLogLevel(ou.LOG_WARN)
@@ -209,40 +253,9 @@ def _rrt_connect(
                 ou.RNG.setSeed(ompl_seed)
             finally:
                 ou.restorePreviousOutputHandler()
-
-            space = ob.RealVectorStateSpace(n)
-            bounds = ob.RealVectorBounds(n)
-            for i in range(n):
-                bounds.setLow(i, float(lo[i]))
-                bounds.setHigh(i, float(hi[i]))
-            space.setBounds(bounds)
-            setup = og.SimpleSetup(space)
-            setup.setStateValidityChecker(check)
-            si = setup.getSpaceInformation()
-            si.setStateValidityCheckingResolution(resolution)
-            setup.setPlanner(og.RRTConnect(si))
-            setup.setStartAndGoalStates(_state(space, q0), _state(space, q1))
-            setup.solve(ob.PlannerTerminationCondition(stop))
-            if failure:
-                raise failure[0]
-            if not setup.haveExactSolutionPath():
-                return None
-            solution = setup.getSolutionPath()
-            raw = _states(solution, n)
-            reduced = og.PathGeometric(solution)
-            # Vertex reduction and collapsing only: OMPL's B-spline smoothing would add
-            # many vertices, and the trajectory stops at every vertex.
-            simplifier = og.PathSimplifier(si)
-            for _ in range(simplify_rounds):
-                if not simplifier.reduceVertices(reduced):
-                    break
-            simplifier.collapseCloseVertices(reduced)
-            if failure:
-                raise failure[0]
-            simplified = _states(reduced, n)
+            return search()
         finally:
             ou.setLogLevel(level)
-    return raw, drop_redundant_waypoints(simplified)
 
 
 def _state(space: ob.RealVectorStateSpace, q: Vector) -> Any:
@@ -260,7 +273,7 @@ def _states(path: og.PathGeometric, n: int) -> list[Vector]:
     return out
 
 
-def _ompl_seed(seed: int, round_: int = 0) -> int:
+def ompl_seed(seed: int, round_: int = 0) -> int:
     """A positive 31-bit seed for OMPL (0 is not accepted), derived from any int."""
     word = int(np.random.SeedSequence([seed & 0xFFFF_FFFF_FFFF_FFFF, round_]).generate_state(1)[0])
     return word % (2**31 - 1) + 1
