@@ -74,8 +74,10 @@ class Fact(Message):
 
 # The action vocabulary every service shares: these take an object into the hand
 # (unstack: from a slot), those set it down (stack: onto a slot).
-PICK_ACTIONS = frozenset({"pick", "unstack"})
-PLACE_ACTIONS = frozenset({"place", "stack"})
+PICK_ACTIONS = frozenset({"pick", "unstack", "unload"})
+PLACE_ACTIONS = frozenset({"place", "stack", "load"})
+# A mobile base's drive to a station: navigate(station), with the arm stowed.
+NAVIGATE = "navigate"
 
 
 class Action(Message):
@@ -145,6 +147,9 @@ class ActionGeometry(Message):
     grasp: Pose = Field(description="object pose in the tool frame while held")
     placement: Pose | None = Field(default=None, description="object pose after a place")
     object_pose: Pose = Field(description="object pose when the binding was computed")
+    base: Pose | None = Field(
+        default=None, description="navigate: where the base is to stand (the scene's robot.base)"
+    )
 
 
 class Failure(Message):
@@ -202,6 +207,9 @@ class MotionReply(Message):
     approach: Trajectory | None = None
     engage: Trajectory | None = None
     retreat: Trajectory | None = None
+    # navigate: the base's timed path, rows of (x, y, yaw) in the world, after the
+    # approach (which stows the arm).
+    drive: Trajectory | None = None
     failure: Failure | None = None
     elapsed_s: float = 0.0
 
@@ -234,6 +242,7 @@ class ExecuteRequest(Message):
     approach: Trajectory
     engage: Trajectory
     retreat: Trajectory
+    drive: Trajectory | None = None  # navigate: see MotionReply.drive
     # False for the first leg of an action executed in two (a carry, then the set-down):
     # the scene's perturbations come once per action, after its last leg.
     final: bool = True
@@ -283,6 +292,7 @@ class WorldScene(Message):
 class Observation(Message):
     objects: dict[str, Pose]
     q: list[float]
+    base: Pose | None = Field(default=None, description="the perceived base pose (a mobile base)")
     holding: str | None = None
     grasp: Pose | None = None
     sim_time_s: float = 0.0

@@ -18,6 +18,9 @@ MAX_SURFACES = 50
 MAX_SLOTS = 100  # per surface
 MAX_COORD = 1000.0  # metres or radians: far beyond any workcell, finite for physics
 ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$"  # a PDDL object name and a key chunk
+# The surface a mobile manipulator's tray is: added to the scene by the services (it is
+# the robot's hardware), never written in a scene file.
+TRAY_ID = "tray"
 
 Coord = Annotated[StrictFloat, Field(ge=-MAX_COORD, le=MAX_COORD)]
 Vec3 = tuple[Coord, Coord, Coord]
@@ -155,6 +158,10 @@ class Scene(_Strict):
         dup = {i for i in ids if ids.count(i) > 1}
         if dup:
             raise ValueError(f"ids must be unique; repeated: {sorted(dup)}")
+        trays = [s for s in self.surfaces if s.kind == "tray" or s.id == TRAY_ID]
+        if trays and (len(trays) > 1 or trays[0].id != TRAY_ID or trays[0].kind != "tray"):
+            raise ValueError(f"surfaces: a tray is the one surface of kind 'tray' and id "
+                             f"{TRAY_ID!r} (the services place it on a mobile robot)")
         if not self.surfaces:
             raise ValueError("surfaces: at least one is needed")
         known = set(ids)

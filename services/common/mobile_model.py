@@ -1,6 +1,7 @@
 """An arm on a wheeled base as one URDF: the base's file (pybullet_data's Husky) with
 its links renamed, its wheels fixed and every body part colliding as its mesh's box,
-the arm + gripper file fixed to it, and a tray with a low rim beside the arm.
+and the arm + gripper file fixed to it. The tray is a surface of the scene that moves
+with the base (services.geometry.mobile), not a link.
 
 The wheels are fixed joints because the base is planned and driven as one rigid body in
 the plane (its pose is the scene's `robot.base`), so the model has the arm's and the
@@ -18,12 +19,9 @@ import numpy as np
 from services.common import urdf_xml as ux
 from services.common.robots import MobileBase, RobotFacts, Vec3, pybullet_data_dir
 
-TRAY_LINK = "tray"
 ARM_MOUNT_JOINT = "arm_mount_joint"
 # Links of the base's file that carry no body (sensor frames).
 _DROPPED_LINKS = frozenset({"imu_link"})
-_RIM_THICKNESS = 0.005  # m
-_TRAY_MASS = 0.5  # kg, a thin aluminium plate with its rim
 _GREY = "0.3 0.3 0.3 1"
 
 
@@ -130,27 +128,6 @@ def _mount_height(base: MobileBase, elements: list[ET.Element]) -> float:
     return z
 
 
-def _tray_elements(base: MobileBase, mount: str, mount_z: float) -> list[ET.Element]:
-    sx, sy, t = base.tray_size
-    rim_z = t / 2.0 + base.tray_rim / 2.0
-    w = _RIM_THICKNESS
-    shapes = [
-        ux.Shape(xyz=(0.0, 0.0, 0.0), box=(sx, sy, t)),
-        ux.Shape(xyz=((sx - w) / 2.0, 0.0, rim_z), box=(w, sy, base.tray_rim)),
-        ux.Shape(xyz=(-(sx - w) / 2.0, 0.0, rim_z), box=(w, sy, base.tray_rim)),
-        ux.Shape(xyz=(0.0, (sy - w) / 2.0, rim_z), box=(sx, w, base.tray_rim)),
-        ux.Shape(xyz=(0.0, -(sy - w) / 2.0, rim_z), box=(sx, w, base.tray_rim)),
-    ]
-    cx, cy, top = base.tray_centre
-    # The link's origin is the plate's centre; the facts give its top face.
-    xyz = (cx, cy, top - t / 2.0 - mount_z)
-    return [
-        ux.joint(f"{TRAY_LINK}_joint", "fixed", mount, TRAY_LINK, xyz),
-        ux.link(TRAY_LINK, _TRAY_MASS, (0.0, 0.0, 0.0),
-                ux.box_inertia(_TRAY_MASS, (sx, sy, t)), shapes),
-    ]
-
-
 def mobile_urdf_text(facts: RobotFacts, arm_text: str) -> str:
     """The arm's URDF text (arm + gripper, meshes resolved) set on the base of `facts`."""
     base = _base_of(facts)
@@ -175,8 +152,6 @@ def mobile_urdf_text(facts: RobotFacts, arm_text: str) -> str:
     for e in elements:
         robot.append(e)
     robot.append(ux.joint(ARM_MOUNT_JOINT, "fixed", mount, arm_base, (mx, my, mz - mount_z)))
-    for e in _tray_elements(base, mount, mount_z):
-        robot.append(e)
     for e in arm:
         robot.append(e)
     ET.indent(robot, space="  ")
@@ -185,7 +160,7 @@ def mobile_urdf_text(facts: RobotFacts, arm_text: str) -> str:
 
 def mobile_srdf_text(facts: RobotFacts, arm_srdf: str, urdf_text: str) -> str:
     """The arm's SRDF with the arm's root standing on the base: its root link and the
-    base's and tray's links touch by design."""
+    base's links touch by design."""
     base = _base_of(facts)
     urdf = ET.fromstring(urdf_text)
     base_links = [e.attrib["name"] for e in urdf.findall("link")
@@ -194,6 +169,6 @@ def mobile_srdf_text(facts: RobotFacts, arm_srdf: str, urdf_text: str) -> str:
     arm_base = mount.find("child").attrib["link"]  # type: ignore[union-attr]
     elements = [
         ET.Element("disable_collisions", link1=arm_base, link2=other, reason="Adjacent")
-        for other in [*base_links, TRAY_LINK]
+        for other in base_links
     ]
     return ux.append_before_end(arm_srdf, ux.indented(elements), f"{facts.name} srdf")

@@ -87,7 +87,6 @@ class MobileBase:
     arm_mount: Vec3  # the arm root's origin in the base frame (the arm's yaw is the base's)
     tray_centre: Vec3  # the tray plate's top face centre in the base frame
     tray_size: Vec3  # x, y, thickness
-    tray_rim: float  # m, the height of the wall round the tray's edge
     tray_capacity: int  # cylinders it carries at once
     footprint: tuple[float, float]  # length, width (m): the floor outline, bumpers and wheels
     max_speed: float  # m/s forward or back
@@ -214,7 +213,6 @@ HUSKY = MobileBase(
     arm_mount=(0.25, 0.0, 0.391),
     tray_centre=(-0.25, 0.0, 0.401),
     tray_size=(0.3, 0.3, 0.01),
-    tray_rim=0.03,
     tray_capacity=4,  # the paper's (section 6.1.3)
     footprint=(0.986, 0.686),
     # The RH-TAMP authors' navigation limits (their move_base settings).

@@ -20,14 +20,14 @@ import ompl.base as ob
 import ompl.geometric as og
 import pinocchio as pin
 
-from proto.scene import Box, Scene
+from proto.scene import TRAY_ID, Box, Scene
 from services.common.robots import MobileBase
+from services.geometry.mobile import BasePose, in_tray
 from services.geometry.robot import RobotModel
 from services.geometry.shapes import exact_shape
 from services.geometry.transforms import pose_to_se3
 from services.motion_planner.rrt import ompl_query, ompl_seed
 
-BasePose = tuple[float, float, float]  # x, y, yaw in the world
 NavStatus = Literal["solved", "invalid_start", "invalid_goal", "timeout"]
 
 
@@ -79,7 +79,8 @@ def _se3(pose: BasePose) -> pin.SE3:
 
 
 class FootprintChecker:
-    """The robot stowed at `q` as coal shapes in its base frame, against the scene.
+    """The robot stowed at `q` as coal shapes in its base frame (with its tray and what
+    rides in it), against the scene's other surfaces and objects.
 
     Not thread-safe: one per request (it reuses its coal request and result)."""
 
@@ -90,11 +91,21 @@ class FootprintChecker:
         pin.updateGeometryPlacements(robot.model, data, robot.collision_model, gdata)
         self._parts = [(go.geometry, pin.SE3(gdata.oMg[k]))
                        for k, go in enumerate(robot.collision_model.geometryObjects)]
+        # The tray and what rides in it move with the base: parts of the robot here.
+        to_base = pose_to_se3(scene.robot.base).inverse()
         self._obstacles: list[tuple[str, coal.CollisionGeometry, coal.Transform3s]] = []
         for s in scene.surfaces:
-            self._obstacles.append((s.id, exact_shape(Box(size=s.size)), _tf(pose_to_se3(s.pose))))
+            shape, where = exact_shape(Box(size=s.size)), pose_to_se3(s.pose)
+            if s.id == TRAY_ID:
+                self._parts.append((shape, to_base * where))
+            else:
+                self._obstacles.append((s.id, shape, _tf(where)))
         for o in scene.objects:
-            self._obstacles.append((o.id, exact_shape(o.geometry), _tf(pose_to_se3(o.pose))))
+            shape, where = exact_shape(o.geometry), pose_to_se3(o.pose)
+            if in_tray(scene, o.pose):
+                self._parts.append((shape, to_base * where))
+            else:
+                self._obstacles.append((o.id, shape, _tf(where)))
         self._request = coal.CollisionRequest()
         self._request.security_margin = clearance
         self._result = coal.CollisionResult()

@@ -17,11 +17,12 @@ from pybullet_utils.bullet_client import BulletClient
 from proto.messages import Action, CheckRequest
 from proto.messages import WorldState as State
 from proto.scene import Pose, RobotSpec, Scene
-from services.common.mobile_model import ARM_MOUNT_JOINT, TRAY_LINK, mesh_bounds
+from services.common.mobile_model import ARM_MOUNT_JOINT, mesh_bounds
 from services.common.robot_models import srdf_path, urdf_path
 from services.common.robots import HUSKY, HUSKY_UR5, UR5, pybullet_data_dir
 from services.common.scenarios import load_scene
 from services.geometry.collision import CollisionWorld
+from services.geometry.mobile import in_tray, tray_surface, with_base, with_tray
 from services.geometry.robot import RobotModel, load_robot
 from services.reasoner.core import check
 from services.simulator.urdf import pybullet_urdf
@@ -42,7 +43,7 @@ def test_one_file_the_base_renamed_under_the_arm_with_every_mesh_present() -> No
     root = _root(path)
     links = [e.attrib["name"] for e in root.findall("link")]
     assert len(links) == len(set(links))  # the base's base_link no longer clashes
-    assert {"base_link", "tool0", UR5.tool_frame, TRAY_LINK, "husky_base_footprint"} <= set(links)
+    assert {"base_link", "tool0", UR5.tool_frame, "husky_base_footprint"} <= set(links)
     assert "world" not in links and "husky_imu_link" not in links
     joints = {e.attrib["name"]: e for e in root.findall("joint")}
     children = {e.find("child").attrib["link"] for e in joints.values()}  # type: ignore[union-attr]
@@ -94,13 +95,13 @@ def test_chassis_collides_as_its_mesh_box_not_the_taller_box_in_the_file(
     box = robot.collision_model.geometryObjects[gid].geometry
     assert 2.0 * np.asarray(box.halfSide) == pytest.approx(np.subtract(hi, lo), abs=1e-6)
     top = robot.collision_model.geometryObjects[gid].placement.translation[2] + box.halfSide[2]
-    assert top < HUSKY.tray_centre[2] - HUSKY.tray_size[2]  # the tray stands above it
+    assert top < HUSKY.arm_mount[2]  # the arm and the tray stand above it
 
 
 def test_stowed_home_is_free_inside_the_footprint_and_off_the_tray(robot: RobotModel) -> None:
-    scene = load_scene("sort_clutter/8_cylinders")
+    scene = with_tray(load_scene("sort_clutter/8_cylinders"))
     world = CollisionWorld(robot, State(scene=scene, q=list(robot.home)))
-    assert world.is_valid(robot.home)
+    assert world.is_valid(robot.home)  # the tray (a surface of the scene) included
     data = robot.model.createData()
     gdata = robot.collision_model.createData()
     pin.framesForwardKinematics(robot.model, data, robot.full_q(robot.home, 0.0))
@@ -109,7 +110,7 @@ def test_stowed_home_is_free_inside_the_footprint_and_off_the_tray(robot: RobotM
     tray_front = HUSKY.tray_centre[0] + HUSKY.tray_size[0] / 2.0
     for k, go in enumerate(robot.collision_model.geometryObjects):
         if go.parentJoint == 0:
-            continue  # the base, the tray and the arm's root
+            continue  # the base and the arm's root
         x, y, _ = gdata.oMg[k].translation
         assert abs(x) < length / 2.0 and abs(y) < width / 2.0, go.name
         assert x > tray_front, go.name
@@ -117,10 +118,10 @@ def test_stowed_home_is_free_inside_the_footprint_and_off_the_tray(robot: RobotM
     assert tool.rotation[:, 2] == pytest.approx([0.0, 0.0, -1.0], abs=1e-4)
 
 
-def test_srdf_stands_the_arm_root_on_the_base_and_tray() -> None:
+def test_srdf_stands_the_arm_root_on_the_base() -> None:
     root = _root(srdf_path(HUSKY_UR5))
     pairs = {(e.attrib["link1"], e.attrib["link2"]) for e in root.iter("disable_collisions")}
-    assert ("base_link", TRAY_LINK) in pairs and ("base_link", "husky_user_rail_link") in pairs
+    assert ("base_link", "husky_user_rail_link") in pairs
     assert ("shoulder_link", "husky_base_link") not in pairs  # a real collision stays checked
 
 
@@ -168,3 +169,23 @@ def test_arm_reaches_a_pick_on_the_cluttered_table_from_its_dock(robot: RobotMod
     assert np.linalg.norm(tool.translation - np.array(scene.object("red_0").pose.xyz)) < 2e-3
     assert abs(tool.rotation[2, 2]) < 0.02  # a side grasp, as the fixed arms take
     assert math.isfinite(float(np.sum(reply.geometry[0].q)))
+
+
+def test_the_tray_rides_with_the_base_and_so_does_what_stands_in_it() -> None:
+    scene = with_tray(load_scene("sort_clutter/8_cylinders"))
+    tray = scene.surface("tray")
+    assert tray.kind == "tray" and tray.top_z() == pytest.approx(HUSKY.tray_centre[2])
+    # Put red_0 in the tray, then drive a quarter turn round to (1, 2).
+    spot = (tray.pose.xyz[0] + 0.05, tray.pose.xyz[1], tray.top_z() + 0.1)
+    objects = [o.model_copy(update={"pose": Pose(xyz=spot)}) if o.id == "red_0" else o
+               for o in scene.objects]
+    scene = scene.model_copy(update={"objects": objects})
+    assert in_tray(scene, scene.object("red_0").pose)
+    assert not in_tray(scene, scene.object("red_1").pose)
+    moved = with_base(scene, Pose(xyz=(1.0, 2.0, 0.0), rpy=(0.0, 0.0, math.pi / 2)))
+    assert moved.surface("tray") == tray_surface(HUSKY, moved.robot.base)
+    assert in_tray(moved, moved.object("red_0").pose)
+    # In the base frame it stands where it stood: 0.2 m behind the base centre.
+    x, y, z = moved.object("red_0").pose.xyz
+    assert (x, y, z) == pytest.approx((1.0, 2.0 - 0.2, spot[2]), abs=1e-9)
+    assert moved.object("red_1").pose == scene.object("red_1").pose
