@@ -13,6 +13,7 @@ from proto.scene import Scene
 from services.executive.knowledge import Knowledge
 from services.executive.settings import EventSink, RunFailed, RunSettings, Workers
 from services.executive.speculation import Ahead
+from services.geometry.mobile import with_tray
 
 
 class RunState:
@@ -27,7 +28,8 @@ class RunState:
         emit: EventSink,
         cancelled: threading.Event | None = None,
     ) -> None:
-        self.run_id, self.scene, self.settings = run_id, scene, settings
+        # A mobile robot's tray is a surface of the scene from the start.
+        self.run_id, self.scene, self.settings = run_id, with_tray(scene), settings
         self.w, self._emit = workers, emit
         self.cancelled = cancelled or threading.Event()
         self.timing = Timing()

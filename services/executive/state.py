@@ -9,22 +9,27 @@ from __future__ import annotations
 import math
 
 from proto.messages import (
-    PICK_ACTIONS,
-    ActionGeometry,
     Fact,
     HeldObject,
     Observation,
     PlanRequest,
     WorldState,
 )
-from proto.scene import Pose, Scene, Surface
+from proto.scene import TRAY_ID, Pose, Scene, Surface
+from services.executive import mobile_facts
+from services.geometry.mobile import base_offset, in_tray, mobile_base, placed_base
 from services.geometry.poses import axis_tilt
+from services.geometry.predict import predicted_world as predicted_world
 
 # Objects this close (m) to where they were expected count as unmoved. Above what a
 # set-down and release shift a placed cylinder in the simulator (up to ~8 mm measured)
 # and a few millimetres of perception noise, well below the paper's Clutter
 # perturbation of (+0.02, +0.02) m, i.e. 2.8 cm.
 DEFAULT_POSITION_TOLERANCE = 0.015
+# A base this far (m, rad) from its planned pose has docked off it: beyond what the
+# reasoner's docking margin absorbs (docs/decisions/0037-mobile-manipulation.md).
+BASE_POSITION_TOLERANCE = 0.03
+BASE_YAW_TOLERANCE = 0.05
 # An object whose axis turned this far (rad) from the expected one has tipped: leaning
 # on a neighbour or lying down, which the next grasp must know (perception noise here
 # is on positions only).
@@ -32,28 +37,15 @@ TILT_TOLERANCE = 0.1
 
 
 def observed_world(scene: Scene, obs: Observation) -> WorldState:
-    """The scene with every object at its observed pose."""
+    """The scene with every object at its observed pose (and a mobile base where it
+    was seen)."""
+    if obs.base is not None and mobile_base(scene) is not None:
+        scene = placed_base(scene, obs.base)
     objects = [o.model_copy(update={"pose": obs.objects.get(o.id, o.pose)}) for o in scene.objects]
     held = None
     if obs.holding is not None:
         held = HeldObject(object_id=obs.holding, grasp=obs.grasp or Pose())
     return WorldState(scene=scene.model_copy(update={"objects": objects}), q=list(obs.q), held=held)
-
-
-def predicted_world(world: WorldState, g: ActionGeometry) -> WorldState:
-    """gamma: the world after executing one action as its geometry says."""
-    objects = list(world.scene.objects)
-    if g.action.name in PICK_ACTIONS:
-        held: HeldObject | None = HeldObject(object_id=g.object_id, grasp=g.grasp)
-    else:
-        held = None
-        objects = [
-            o.model_copy(update={"pose": g.placement}) if o.id == g.object_id and g.placement else o
-            for o in objects
-        ]
-    return WorldState(
-        scene=world.scene.model_copy(update={"objects": objects}), q=list(g.post_q), held=held
-    )
 
 
 def _dist(a: Pose, b: Pose) -> float:
@@ -65,6 +57,11 @@ def mismatches(
 ) -> list[str]:
     """What differs between the expected and the perceived world, in words."""
     out = []
+    if mobile_base(expected.scene) is not None:
+        metres, yaw = base_offset(expected.scene.robot.base, seen.scene.robot.base)
+        if metres > BASE_POSITION_TOLERANCE or yaw > BASE_YAW_TOLERANCE:
+            out.append(f"the base stands {metres * 100:.1f} cm and {math.degrees(yaw):.1f} "
+                       "degrees off its planned pose")
     exp_held = expected.held.object_id if expected.held else None
     seen_held = seen.held.object_id if seen.held else None
     if exp_held != seen_held:
@@ -92,7 +89,9 @@ def _on_surface(surface: Surface, pose: Pose) -> bool:
 
 
 def support_of(scene: Scene, pose: Pose) -> str | None:
-    """The slot (if within its radius) or surface under a pose."""
+    """The tray, the slot (if within its radius) or the surface under a pose."""
+    if in_tray(scene, pose):
+        return TRAY_ID
     for s in scene.surfaces:
         for slot in s.slots:
             if math.dist(slot.pose.xyz[:2], pose.xyz[:2]) <= slot.radius:
@@ -111,7 +110,7 @@ def symbolic_facts(world: WorldState) -> list[Fact]:
             facts.append(Fact(name="inHand", args=[o.id]))
             continue
         where = support_of(world.scene, o.pose)
-        if where is not None:
+        if where is not None and where != TRAY_ID:  # in the tray: loaded(o), not on
             facts.append(Fact(name="on", args=[o.id, where]))
     return facts
 
@@ -133,6 +132,9 @@ def plan_request(world: WorldState, knowledge: list[Fact], timeout_s: float) -> 
     slots = [sl.id for s in scene.surfaces for sl in s.slots]
     # The stack/unstack domain tells slots (one object each) from plain surfaces.
     typing = [Fact(name="slot", args=[s]) for s in slots] if scene.domain == "non_monotonic" else []
+    mobile = scene.domain == "sort_clutter"
+    if mobile:
+        typing = mobile_facts.typing_facts(scene) + mobile_facts.base_facts(world)
     return PlanRequest(
         domain=scene.domain,
         objects=[o.id for o in scene.objects],
@@ -140,4 +142,6 @@ def plan_request(world: WorldState, knowledge: list[Fact], timeout_s: float) -> 
         init=typing + symbolic_facts(world) + knowledge,
         goal=goal_facts(scene),
         timeout_s=timeout_s,
+        tray_capacity=mobile_facts.tray_capacity(scene) if mobile else 0,
+        travel=mobile_facts.travel_estimates(scene) if mobile else [],
     )

@@ -2,17 +2,17 @@
 surface of the scene that moves with the base), what rides in it, and which station
 (table) the base stands at. Shared by the executive, the reasoner, the motion planner
 and the simulator, so each answers these questions the same way
-(docs/decisions/0037-mobile-manipulation.md)."""
+(docs/decisions/0037-mobile-manipulation.md).
+
+Plane geometry only (a base drives on a level floor, turning about z), in plain Python:
+the executive uses it and loads no robotics library."""
 
 from __future__ import annotations
 
 import math
 
-import numpy as np
-
 from proto.scene import TRAY_ID, Pose, Scene, Surface
 from services.common.robots import MobileBase, robot_facts
-from services.geometry.transforms import pose_to_se3, se3_to_pose
 
 BasePose = tuple[float, float, float]  # x, y, yaw in the world
 
@@ -33,13 +33,30 @@ def floor_pose(base: BasePose) -> Pose:
     return Pose(xyz=(base[0], base[1], 0.0), rpy=(0.0, 0.0, base[2]))
 
 
+def _to_world(frame: Pose, x: float, y: float) -> tuple[float, float]:
+    """A point given in the plane frame of `frame` (its position and yaw), in the world."""
+    c, s = math.cos(frame.rpy[2]), math.sin(frame.rpy[2])
+    return (frame.xyz[0] + x * c - y * s, frame.xyz[1] + x * s + y * c)
+
+
+def _to_local(frame: Pose, x: float, y: float) -> tuple[float, float]:
+    c, s = math.cos(frame.rpy[2]), math.sin(frame.rpy[2])
+    dx, dy = x - frame.xyz[0], y - frame.xyz[1]
+    return (dx * c + dy * s, -dx * s + dy * c)
+
+
 def tray_surface(base: MobileBase, at: Pose) -> Surface:
     """The tray as a surface of the scene, for the base standing at `at`."""
     cx, cy, top = base.tray_centre
     sx, sy, thickness = base.tray_size
-    local = Pose(xyz=(cx, cy, top - thickness / 2.0))
-    return Surface(id=TRAY_ID, kind="tray", pose=se3_to_pose(pose_to_se3(at) * pose_to_se3(local)),
-                   size=(sx, sy, thickness))
+    x, y = _to_world(at, cx, cy)
+    pose = Pose(xyz=(x, y, at.xyz[2] + top - thickness / 2.0), rpy=(0.0, 0.0, at.rpy[2]))
+    return Surface(id=TRAY_ID, kind="tray", pose=pose, size=(sx, sy, thickness))
+
+
+# An object stands in the tray when its centre is over the plate and no higher above it
+# than this (m): the tallest object the tray is meant for, a 0.2 m cylinder, and more.
+_TRAY_HEIGHT = 0.3
 
 
 def in_tray(scene: Scene, pose: Pose) -> bool:
@@ -47,10 +64,10 @@ def in_tray(scene: Scene, pose: Pose) -> bool:
     tray = next((s for s in scene.surfaces if s.id == TRAY_ID), None)
     if tray is None:
         return False
-    local = pose_to_se3(tray.pose).inverse() * pose_to_se3(pose)
-    x, y, z = local.translation
-    sx, sy, sz = tray.size
-    return bool(abs(x) <= sx / 2.0 and abs(y) <= sy / 2.0 and 0.0 <= z <= sz / 2.0 + 0.3)
+    x, y = _to_local(tray.pose, pose.xyz[0], pose.xyz[1])
+    sx, sy, _ = tray.size
+    above = pose.xyz[2] - tray.top_z()
+    return abs(x) <= sx / 2.0 and abs(y) <= sy / 2.0 and 0.0 <= above <= _TRAY_HEIGHT
 
 
 def with_tray(scene: Scene) -> Scene:
@@ -62,36 +79,48 @@ def with_tray(scene: Scene) -> Scene:
     return scene.model_copy(update={"surfaces": [*others, tray_surface(base, scene.robot.base)]})
 
 
-def with_base(scene: Scene, at: Pose) -> Scene:
-    """`scene` with the base moved to `at`, the tray and what rides in it with it."""
+def placed_base(scene: Scene, at: Pose) -> Scene:
+    """`scene` with the base and its tray at `at`, every object where it is."""
     base = mobile_base(scene)
     if base is None:
         raise ValueError(f"robot: {scene.robot.name!r} has no mobile base")
-    move = pose_to_se3(at) * pose_to_se3(scene.robot.base).inverse()
-    objects = [
-        o.model_copy(update={"pose": se3_to_pose(move * pose_to_se3(o.pose))})
-        if in_tray(scene, o.pose) else o
-        for o in scene.objects
-    ]
     others = [s for s in scene.surfaces if s.id != TRAY_ID]
     robot = scene.robot.model_copy(update={"base": at})
-    return scene.model_copy(update={
-        "robot": robot, "objects": objects, "surfaces": [*others, tray_surface(base, at)],
-    })
+    return scene.model_copy(update={"robot": robot, "surfaces": [*others, tray_surface(base, at)]})
+
+
+def with_base(scene: Scene, at: Pose) -> Scene:
+    """`scene` with the base moved to `at`, the tray and what rides in it with it."""
+    old = scene.robot.base
+    turn = at.rpy[2] - old.rpy[2]
+
+    def carried(pose: Pose) -> Pose:
+        # A turn about z composes with fixed-axis rpy by adding to the yaw.
+        x, y = _to_world(at, *_to_local(old, pose.xyz[0], pose.xyz[1]))
+        roll, pitch, yaw = pose.rpy
+        z = pose.xyz[2] + at.xyz[2] - old.xyz[2]
+        return Pose(xyz=(x, y, z), rpy=(roll, pitch, math.remainder(yaw + turn, 2.0 * math.pi)))
+
+    objects = [o.model_copy(update={"pose": carried(o.pose)}) if in_tray(scene, o.pose) else o
+               for o in scene.objects]
+    return placed_base(scene.model_copy(update={"objects": objects}), at)
+
+
+def base_offset(a: Pose, b: Pose) -> tuple[float, float]:
+    """How far apart two base poses are: metres in the plane, radians of yaw."""
+    yaw = (b.rpy[2] - a.rpy[2] + math.pi) % (2.0 * math.pi) - math.pi
+    return math.dist(a.xyz[:2], b.xyz[:2]), abs(yaw)
 
 
 def arm_root_xy(base: MobileBase, at: Pose) -> tuple[float, float]:
-    x, y, yaw = plane_pose(at)
-    mx, my, _ = base.arm_mount
-    c, s = math.cos(yaw), math.sin(yaw)
-    return (x + mx * c - my * s, y + mx * s + my * c)
+    return _to_world(at, base.arm_mount[0], base.arm_mount[1])
 
 
 def edge_distance(surface: Surface, xy: tuple[float, float]) -> float:
     """The horizontal distance from `xy` to the surface's top rectangle (0 inside)."""
-    local = pose_to_se3(surface.pose).inverse().act(np.array([xy[0], xy[1], surface.pose.xyz[2]]))
-    dx = max(0.0, abs(float(local[0])) - surface.size[0] / 2.0)
-    dy = max(0.0, abs(float(local[1])) - surface.size[1] / 2.0)
+    x, y = _to_local(surface.pose, *xy)
+    dx = max(0.0, abs(x) - surface.size[0] / 2.0)
+    dy = max(0.0, abs(y) - surface.size[1] / 2.0)
     return math.hypot(dx, dy)
 
 

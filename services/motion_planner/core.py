@@ -24,10 +24,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from proto.messages import MotionReply, MotionRequest, Trajectory
+from proto.messages import NAVIGATE, MotionReply, MotionRequest, Trajectory
 from services.geometry.collision import SELF
 from services.geometry.timing import blended_parameterize, time_parameterize
 from services.motion_planner.diagnosis import Diagnosis
+from services.motion_planner.drive import plan_drive
 from services.motion_planner.options import DEFAULT_OPTIONS, MotionPlannerOptions
 from services.motion_planner.search import Search
 from services.motion_planner.segments import Segment
@@ -59,6 +60,10 @@ def plan_motion_with_stats(
     request: MotionRequest, options: MotionPlannerOptions = DEFAULT_OPTIONS
 ) -> tuple[MotionReply, MotionStats]:
     t0 = time.perf_counter()
+    if request.geometry.action.name == NAVIGATE:
+        drive = plan_drive(request, options)
+        drive.elapsed_s = time.perf_counter() - t0
+        return drive, MotionStats(0, 1, drive.status, 0, drive.elapsed_s)
     planner = _ActionPlanner(request, options)
     reply, status = planner.run()
     reply.elapsed_s = time.perf_counter() - t0

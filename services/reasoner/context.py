@@ -12,12 +12,15 @@ from proto.messages import Action, ActionGeometry, Failure
 from services.geometry.ik import LOCAL_OPTIONS, IkOptions, InverseKinematics
 from services.geometry.robot import FloatArray, RobotModel
 from services.geometry.timing import segment_duration
+from services.reasoner.base_poses import DEFAULT_BASE_OPTIONS, BasePoseOptions
 
 Reason = Literal["obstructed", "unreachable", "no_placement", "no_path", "not_held"]
 
 
 @dataclass(frozen=True)
 class ReasonerOptions:
+    # Where a mobile base stands to work at a table (base_poses.py).
+    base: BasePoseOptions = DEFAULT_BASE_OPTIONS
     # The robot's closed-form IK where it has one (the Panda, the UR5) instead of the DLS
     # solver; off until it is judged on a benchmark set (docs/decisions/0024-analytic-ik.md).
     analytic_ik: bool = False

@@ -28,6 +28,7 @@ from services.geometry.ik import InverseKinematics
 from services.geometry.robot import FloatArray, as_arm_q, load_robot
 from services.geometry.transforms import pose_to_se3, se3_to_pose
 from services.reasoner.context import BindContext, Counters, ReasonerOptions
+from services.reasoner.mobile import check_with_drives, has_drives
 from services.reasoner.pick import bind_pick
 from services.reasoner.place import bind_place
 from services.reasoner.predicted import PredictedWorld
@@ -119,7 +120,15 @@ def _earlier_pick(actions: list[Action], index: int) -> int | None:
 
 
 def check(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> CheckReply:
-    """Bind `request.actions` in order; see the module docstring."""
+    """Bind `request.actions` in order; see the module docstring. A window with drives
+    (a mobile base) is bound leg by leg from the base poses chosen for it (mobile.py)."""
+    if has_drives(request.actions):
+        return check_with_drives(request, options, check_fixed)
+    return check_fixed(request, options)
+
+
+def check_fixed(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTIONS) -> CheckReply:
+    """Bind `request.actions` in order from where the base stands."""
     started = time.perf_counter()
     scene = request.state.scene
     robot = load_robot(scene.robot.name)

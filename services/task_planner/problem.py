@@ -34,9 +34,9 @@ class DomainSpec:
     file: str
     pddl_name: str
     facts: dict[str, FactSpec]
-    # A surface named by the typing fact gets its name as PDDL type; the others get
-    # `default_type`.
-    typing_fact: str | None = None
+    # A surface named by a typing fact gets the fact's name as PDDL type; the others
+    # get `default_type`.
+    typing_facts: tuple[str, ...] = ()
     default_type: str = "surface"
     search: str = SEARCH
     # A mobile base's domain: action costs, the tray's fill and the base's place.
@@ -70,7 +70,7 @@ DOMAINS: dict[str, DomainSpec] = {
             # the PDDL type of s, not an atom.
             "slot": FactSpec("slot", ("surface",), static=True),
         },
-        typing_fact="slot",
+        typing_facts=("slot",),
     ),
     "sort_clutter": DomainSpec(
         file="sort_clutter.pddl",
@@ -85,8 +85,10 @@ DOMAINS: dict[str, DomainSpec] = {
             # `station(t)` marks surface t as a table the base drives to; every other
             # surface is a one-object slot.
             "station": FactSpec("station", ("surface",), static=True),
+            # `tray(r)`: surface r is the base's tray, which load and unload work on.
+            "tray": FactSpec("tray", ("surface",), static=True),
         },
-        typing_fact="station",
+        typing_facts=("station", "tray"),
         default_type="slot",
         # Weighted A* (w = 2) on FF without preferred operators: on 4-12 cylinders it
         # needs about half the drives the greedy FF search takes, in under a second
@@ -96,7 +98,7 @@ DOMAINS: dict[str, DomainSpec] = {
         renamed={"approach": "navigate"},
         # The station a slot lies on, and the tray's counts, are the planner's own.
         kept_args={"navigate": (1,), "approach": (0,), "stack": (0, 1), "unstack": (0, 1),
-                   "load": (0,), "unload": (0,)},
+                   "load": (0, 1), "unload": (0, 1)},
     ),
 }
 
@@ -171,12 +173,12 @@ def _check_fact(
             "thing": arg in objects or arg in types,
         }[kind]
         if not ok:
-            marked = f"marked {spec.typing_fact}(...) in init"
             where = {
                 "object": "objects",
                 "surface": "surfaces",
-                "slot": f"the surfaces {marked if spec.typing_fact == 'slot' else 'not ' + marked}",
-                "station": f"the surfaces {marked}",
+                "slot": ("the slots" if spec.default_type == "slot"
+                         else "the surfaces marked slot(...) in init"),
+                "station": "the surfaces marked station(...) in init",
                 "thing": "objects or surfaces",
             }[kind]
             raise ValueError(f"{field}.args[{j}]: {arg!r} is not in {where}")
@@ -193,7 +195,7 @@ def _surface_types(request: PlanRequest, spec: DomainSpec, objects: set[str]) ->
     types = dict.fromkeys(request.surfaces, spec.default_type)
     untyped = dict.fromkeys(request.surfaces, "surface")
     for i, fact in enumerate(request.init):
-        if fact.name == spec.typing_fact:
+        if fact.name in spec.typing_facts:
             _check_fact(f"init[{i}]", fact, spec, objects, untyped)
             types[fact.args[0]] = fact.name
     return types

@@ -29,14 +29,14 @@ def sort_request(n: int, obstructs: Sequence[tuple[str, str]] = ()) -> PlanReque
     target = {o: o.replace("_", "_target_") for o in objects}
     slot_table = {s: ("table_1" if s.startswith(("red", "green")) else "table_2")
                   for s in target.values()}
-    init = [fact("station", s) for s in STATIONS]
+    init = [fact("station", s) for s in STATIONS] + [fact("tray", "tray")]
     init += [fact("on", o, "table_3") for o in objects]
     init += [fact("within", s, t) for s, t in slot_table.items()]
     init += [fact("obstructs", a, b) for a, b in obstructs]
     travel = [Travel(source=a, target=b, seconds=7.0) for a in STATIONS for b in STATIONS if a != b]
     travel += [Travel(target=b, seconds=5.0) for b in STATIONS]
     return PlanRequest(
-        domain="sort_clutter", objects=objects, surfaces=[*STATIONS, *target.values()],
+        domain="sort_clutter", objects=objects, surfaces=[*STATIONS, "tray", *target.values()],
         init=init, goal=[fact("on", o, s) for o, s in target.items()],
         tray_capacity=CAPACITY, travel=travel,
     )
@@ -89,10 +89,12 @@ class Replay:
                 assert b not in self.on.values(), f"{b} is taken"
             self.on[a], self.hand = b, None
         elif name == "load":
+            assert args[1] == "tray"
             assert self.hand == args[0] and len(self.tray) < CAPACITY, "over the tray's capacity"
             self.tray.add(args[0])
             self.hand = None
         elif name == "unload":
+            assert args[1] == "tray"
             assert self.hand is None and args[0] in self.tray
             self.tray.remove(args[0])
             self.hand = args[0]

@@ -11,6 +11,7 @@
 ;   loaded(a)              (loaded a)        a rides in the tray
 ;   within(s, t)           (within s t)      slot s lies on station t
 ;   station(t)             t is typed `station` (static; the other surfaces are slots)
+;   tray(r)                r is typed `tray`: the base's tray, for load and unload
 ; Objects of a PlanRequest are typed `movable`. A station (a table) holds many objects
 ; (pick/place), a slot one (stack/unstack), as in the Non-Monotonic domain.
 ; Bookkeeping that problem.py derives from the request: (hand-empty) iff no inHand
@@ -18,7 +19,7 @@
 ; (free s) for each slot s with nothing on it; the tray's fill as (tray-count nK) over
 ; the counts n0..nC (C the request's tray capacity) chained by (succ nK nK+1); the
 ; functions (travel a b) and (approach b) from the request's travel times. Plans name
-; load and unload by their object alone.
+; load and unload by their object and the tray.
 ;
 ; Costs are estimated robot time in tenths of a second: a drive costs its travel time,
 ; every arm action 30 (the ~3 s of a pick or place). So the planner trades drives for
@@ -30,7 +31,7 @@
   (:requirements :typing :negative-preconditions :existential-preconditions
                  :conditional-effects :action-costs)
   (:types movable support count - thing
-          station slot - support)
+          station slot tray - support)
   (:predicates
     (on ?a - movable ?b - support)
     (in-hand ?a - movable)
@@ -119,7 +120,7 @@
                  (increase (total-cost) 30)))
 
   (:action load
-    :parameters (?a - movable ?t - station ?n ?m - count)
+    :parameters (?a - movable ?r - tray ?t - station ?n ?m - count)
     :precondition (and (in-hand ?a) (taken-at ?a ?t) (tray-count ?n) (succ ?n ?m))
     :effect (and (not (in-hand ?a))
                  (not (taken-at ?a ?t))
@@ -130,7 +131,7 @@
                  (increase (total-cost) 30)))
 
   (:action unload
-    :parameters (?a - movable ?t - station ?m ?n - count)
+    :parameters (?a - movable ?r - tray ?t - station ?m ?n - count)
     :precondition (and (loaded ?a) (hand-empty) (near ?t) (tray-count ?m) (succ ?n ?m))
     :effect (and (in-hand ?a)
                  (taken-at ?a ?t)
