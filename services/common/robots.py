@@ -218,11 +218,12 @@ HUSKY = MobileBase(
     # The RH-TAMP authors' navigation limits (their move_base settings).
     max_speed=0.5,
     max_yaw_rate=1.0,
-    # A free-standing cylinder of radius r with its centre of mass h up tips at an
-    # acceleration of g r / h: 1.47 m/s^2 for the benchmark's 0.03 x 0.2 m cylinders;
-    # these stay below it at the tray's far corner, yaw included.
-    max_acceleration=0.8,
-    max_yaw_acceleration=1.5,
+    # What free-standing cylinders in the tray survive: a 0.03 x 0.2 m cylinder tips at
+    # g r / h = 1.47 m/s^2 in theory, but in the simulator 5 of 24 tipped over on six
+    # drives at 0.8 m/s^2 and 1.5 rad/s^2, none at 0.5 / 1.0 or at these, half the
+    # rates they tipped at (docs/decisions/0035-husky-ur5.md).
+    max_acceleration=0.4,
+    max_yaw_acceleration=0.8,
     chassis_mass=50.0,  # the Husky's datasheet mass
 )
 

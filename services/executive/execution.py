@@ -48,6 +48,7 @@ class Execution(Recovery):
             approach=approach,
             engage=m.engage,
             retreat=m.retreat,
+            drive=m.drive,
         )
         reply = self._execute_call(req)
         duration += reply.duration_s

@@ -52,7 +52,7 @@ DEFAULT_NAVIGATION = NavigationOptions()
 
 @dataclass(frozen=True)
 class BasePath:
-    poses: list[BasePose]  # dense, every `check_step`, start and goal exact
+    poses: list[BasePose]  # every `time_base_path` sample, start and goal exact
     times: list[float]  # s from the start, one per pose
     status: NavStatus
     validity_checks: int
@@ -84,8 +84,8 @@ def plan_base_path(
     checker = FootprintChecker(robot, scene, np.asarray(robot.home), options.clearance)
 
     def outcome(poses: list[BasePose], status: NavStatus, msg: str = "") -> BasePath:
-        times = time_base_path(poses, base, options.turning_radius) if poses else []
-        return BasePath(poses, times, status, checker.checks, time.perf_counter() - t0, msg)
+        timed, times = time_base_path(poses, base, options.turning_radius) if poses else ([], [])
+        return BasePath(timed, times, status, checker.checks, time.perf_counter() - t0, msg)
 
     for end, pose in (("start", start), ("goal", goal)):
         if not checker(pose):
@@ -165,54 +165,78 @@ def _wrapped(a: float) -> float:
     return (a + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def time_base_path(poses: list[BasePose], base: MobileBase, turning_radius: float
-                   ) -> list[float]:
-    """Times for dense `poses` along which the base accelerates, cruises and brakes
-    within its limits, stopping where it changes direction (forward <-> back).
-
-    The path is cut at each reversal; each piece runs a trapezoidal profile in its
-    arc length at the speed its arcs allow (a turn at radius r needs v <= w_max r)."""
-    if len(poses) < 2:
-        return [0.0] * len(poses)
-    steps: list[float] = []
-    forward: list[bool] = []
-    for (x0, y0, a0), (x1, y1, _a1) in zip(poses, poses[1:], strict=False):
+def _pieces(poses: list[BasePose], turning_radius: float) -> list[tuple[int, int, float]]:
+    """The path cut where it changes direction (forward <-> back) or curvature: (first
+    step, last step, |curvature|) of each piece. The base stops at every cut: a jump in
+    curvature at speed is a jump in yaw rate, which throws what stands in the tray. A
+    step across the junction of an arc and a line has a curvature of its own, and is a
+    piece of its own."""
+    kinds = []
+    for (x0, y0, a0), (x1, y1, a1) in zip(poses, poses[1:], strict=False):
         dx, dy = x1 - x0, y1 - y0
-        steps.append(math.hypot(dx, dy))
-        forward.append(dx * math.cos(a0) + dy * math.sin(a0) >= 0.0)
-    turning = [abs(_wrapped(b[2] - a[2])) > 1e-9 for a, b in zip(poses, poses[1:], strict=False)]
-    times = [0.0]
+        forward = dx * math.cos(a0) + dy * math.sin(a0) >= 0.0
+        length = max(math.hypot(dx, dy), 1e-12)
+        kinds.append((forward, round(_wrapped(a1 - a0) / length * turning_radius, 3)))
+    out = []
     k = 0
-    while k < len(steps):
+    while k < len(kinds):
         end = k
-        while end + 1 < len(steps) and forward[end + 1] == forward[k]:
+        while end + 1 < len(kinds) and kinds[end + 1] == kinds[k]:
             end += 1
-        piece = steps[k:end + 1]
-        speed = base.max_speed
-        if any(turning[k:end + 1]):
-            speed = min(speed, base.max_yaw_rate * turning_radius,
-                        math.sqrt(base.max_yaw_acceleration / base.max_yaw_rate) * turning_radius)
-        times += _trapezoid(piece, speed, base.max_acceleration, times[-1])
+        out.append((k, end, abs(kinds[k][1]) / turning_radius))
         k = end + 1
-    return times
-
-
-def _trapezoid(steps: list[float], v_max: float, a_max: float, t_start: float) -> list[float]:
-    """Times at the end of each step of a rest-to-rest move along `steps`."""
-    total = sum(steps)
-    # Too short to reach v_max: a triangle.
-    v_peak = min(v_max, math.sqrt(a_max * total))
-    ramp = v_peak * v_peak / (2.0 * a_max)
-    duration = total / v_peak + v_peak / a_max if total > 0 else 0.0
-    out: list[float] = []
-    s = 0.0
-    for step in steps:
-        s += step
-        if s <= ramp:
-            t = math.sqrt(2.0 * s / a_max)
-        elif s >= total - ramp:
-            t = duration - math.sqrt(max(0.0, 2.0 * (total - s) / a_max))
-        else:
-            t = v_peak / a_max + (s - ramp) / v_peak
-        out.append(t_start + t)
     return out
+
+
+def time_base_path(poses: list[BasePose], base: MobileBase, turning_radius: float,
+                   sample_dt: float = 0.02) -> tuple[list[BasePose], list[float]]:
+    """`poses` (dense in length) timed rest to rest per piece (`_pieces`), each piece at
+    the speed and acceleration its curvature k allows (v <= w_max / k, a <= alpha_max / k),
+    returned sampled every `sample_dt` of time so that following the samples linearly
+    keeps the speed ramps."""
+    if len(poses) < 2:
+        return list(poses), [0.0] * len(poses)
+    arr = np.array(poses, dtype=np.float64)
+    arr[:, 2] = np.unwrap(arr[:, 2])
+    steps = np.hypot(np.diff(arr[:, 0]), np.diff(arr[:, 1]))
+    out_poses: list[BasePose] = [poses[0]]
+    out_times = [0.0]
+    for first, last, curvature in _pieces(poses, turning_radius):
+        v = base.max_speed
+        a = base.max_acceleration
+        if curvature > 0.0:
+            v = min(v, base.max_yaw_rate / curvature)
+            a = min(a, base.max_yaw_acceleration / curvature)
+        lengths = np.concatenate([[0.0], np.cumsum(steps[first:last + 1])])
+        total = float(lengths[-1])
+        if total <= 0.0:
+            continue
+        duration = _rest_to_rest(total, v, a)
+        n = max(1, math.ceil(duration / sample_dt))
+        t0 = out_times[-1]
+        for k in range(1, n + 1):
+            tau = duration * k / n
+            s = _distance_at(tau, total, v, a)
+            row = np.array([np.interp(s, lengths, arr[first:last + 2, j]) for j in range(3)])
+            out_poses.append((float(row[0]), float(row[1]), _wrapped(float(row[2]))))
+            out_times.append(t0 + tau)
+    out_poses[-1] = poses[-1]
+    return out_poses, out_times
+
+
+def _rest_to_rest(total: float, v_max: float, a_max: float) -> float:
+    v_peak = min(v_max, math.sqrt(a_max * total))
+    return total / v_peak + v_peak / a_max
+
+
+def _distance_at(t: float, total: float, v_max: float, a_max: float) -> float:
+    """How far a rest-to-rest trapezoid over `total` has gone at time `t`."""
+    v_peak = min(v_max, math.sqrt(a_max * total))
+    ramp_t = v_peak / a_max
+    duration = total / v_peak + ramp_t
+    if t <= ramp_t:
+        return 0.5 * a_max * t * t
+    if t >= duration - ramp_t:
+        left = max(0.0, duration - t)
+        return total - 0.5 * a_max * left * left
+    return 0.5 * a_max * ramp_t * ramp_t + v_peak * (t - ramp_t)

@@ -19,6 +19,9 @@ from proto.scene import Box, MovableObject, PerturbationModel, Pose, Scene
 
 # Spawn key that sets these streams apart from any other use of the world's seed.
 _STREAM_KEY = 0x50455254  # "PERT"
+# Yaw errors of a base (docking, perception) in radians per metre of its position error:
+# a turn that moves the bumpers' corners, 0.5 m out, as far as the error moves the centre.
+YAW_PER_METRE = 2.0
 
 # Free space demanded around a moved object (m). A spot in a region is chosen among
 # free ones with a clear centimetre, so the moved object is not left touching (and
@@ -85,10 +88,14 @@ class Perturber:
                 raise ValueError("perturbation.move.region: give x0 < x1 and y0 < y1")
         self.model = model
         root = np.random.SeedSequence([seed % (1 << 64), _STREAM_KEY])
-        move, grasp, noise = root.spawn(3)
+        # Children are keyed by their index: the first three streams are the same
+        # whether or not the base's streams follow them.
+        move, grasp, noise, dock, base_noise = root.spawn(5)
         self._move_rng = np.random.default_rng(move)
         self._grasp_rng = np.random.default_rng(grasp)
         self._noise_rng = np.random.default_rng(noise)
+        self._dock_rng = np.random.default_rng(dock)
+        self._base_noise_rng = np.random.default_rng(base_noise)
 
     # ------------------------------------------------------------------ grasps
 
@@ -115,6 +122,24 @@ class Perturber:
             out[oid] = Pose(xyz=(x + float(dx), y + float(dy), z), rpy=pose.rpy)
         return {oid: out[oid] for oid in poses}
 
+    # ------------------------------------------------------------------ the base
+
+    def dock_error(self) -> tuple[float, float, float]:
+        """Where a drive stops off its planned pose: x, y (m, base frame), yaw (rad)."""
+        std = self.model.base_dock_noise
+        if std <= 0.0:
+            return (0.0, 0.0, 0.0)
+        dx, dy, dyaw = self._dock_rng.normal(0.0, 1.0, 3)
+        return (float(dx) * std, float(dy) * std, float(dyaw) * std * YAW_PER_METRE)
+
+    def base_noise(self) -> tuple[float, float, float]:
+        """Perception's error on the base pose (the same size as on objects)."""
+        std = self.model.perception_noise
+        if std <= 0.0:
+            return (0.0, 0.0, 0.0)
+        dx, dy, dyaw = self._base_noise_rng.normal(0.0, 1.0, 3)
+        return (float(dx) * std, float(dy) * std, float(dyaw) * std * YAW_PER_METRE)
+
     # ------------------------------------------------------------------ moves
 
     def move_after_action(
@@ -124,8 +149,10 @@ class Perturber:
         bodies: dict[str, int],
         obstacles: list[int],
         held: str | None,
+        riding: set[str] | None = None,
     ) -> MoveOutcome | None:
-        """Maybe move one object not in the hand (teleported upright, at rest).
+        """Maybe move one object not in the hand nor in the tray (`riding`), teleported
+        upright, at rest.
 
         `bodies` are the objects' bodies by id, `obstacles` other bodies a moved object
         must keep clear of (the robot). The caller lets the world settle afterwards.
@@ -133,7 +160,9 @@ class Perturber:
         prob = self.model.move_prob
         if prob <= 0.0 or self._move_rng.random() >= prob:
             return None
-        candidates = [o.id for o in scene.objects if o.id != held and o.id in bodies]
+        riding = riding or set()
+        candidates = [o.id for o in scene.objects
+                      if o.id != held and o.id in bodies and o.id not in riding]
         if not candidates:
             return None
         obj = scene.object(candidates[int(self._move_rng.integers(len(candidates)))])

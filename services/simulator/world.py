@@ -21,9 +21,10 @@ import numpy as np
 import pybullet
 from pybullet_utils.bullet_client import BulletClient
 
-from proto.messages import ExecuteReply, ExecuteRequest
-from proto.scene import Scene
+from proto.messages import NAVIGATE, ExecuteReply, ExecuteRequest, Observation
+from proto.scene import TRAY_ID, Scene
 from services.common.robots import RobotFacts, robot_facts
+from services.simulator.base_drive import BaseDrive, check_drive
 from services.simulator.bodies import (
     add_floor,
     add_object,
@@ -47,8 +48,9 @@ from services.simulator.trajectory import (
 PACE_SLACK_S = 0.005
 
 
-class SimWorld(Perception):
-    """One scene in physics: static surfaces, dynamic objects, the robot on its base."""
+class SimWorld(Perception, BaseDrive):
+    """One scene in physics: static surfaces, dynamic objects, the robot on its base
+    (a mobile one driven with its tray: base_drive.py)."""
 
     def __init__(
         self,
@@ -88,9 +90,12 @@ class SimWorld(Perception):
         )
         add_floor(p, self.scene, ph)
         for surface in self.scene.surfaces:
-            add_surface(p, surface, ph)
+            if surface.id != TRAY_ID:  # a mobile robot's tray rides with its base
+                add_surface(p, surface, ph)
         self._objects = {o.id: add_object(p, o, ph) for o in self.scene.objects}
+        self._mobile = None
         self._add_robot()
+        self._init_base(self.robot_facts.mobile)
         for _ in range(self._steps_for(ph.settle_s)):
             self._step()
 
@@ -135,6 +140,8 @@ class SimWorld(Perception):
             self._step()
 
     def _step(self) -> None:
+        if self._mobile is not None:
+            self._hold_base()
         self._p.stepSimulation()
         self._steps += 1
         if self._steps % self._roll_check_every == 0:
@@ -207,7 +214,10 @@ class SimWorld(Perception):
         an opening only the part before the pads clear what they let go of (the rest
         runs during the retreat, and is counted only where it outlasts it); the pause
         at the end, for the world to come to rest, is not counted."""
-        if request.object_id not in self._objects:
+        driving = request.action.name == NAVIGATE
+        if driving and (self._mobile is None or request.drive is None):
+            raise ValueError("drive: a navigate needs a mobile robot and a drive")
+        if not driving and request.object_id not in self._objects:
             raise ValueError(f"object_id: unknown object {request.object_id!r}")
         if self.realtime:
             self._pace = (time.monotonic(), self._steps)
@@ -216,7 +226,39 @@ class SimWorld(Perception):
         finally:
             self._pace = None
 
+    def _navigate(self, request: ExecuteRequest) -> ExecuteReply:
+        """Stow the arm, drive, stop off the pose by the docking error, rest."""
+        assert self._mobile is not None and request.drive is not None
+        stow = check_trajectory("approach", request.approach, self._bounds, self.q())
+        times, poses = check_drive(request.drive, self._mobile, self.base_pose)
+        steps = self._follow(stow) + self._drive_to(poses, times)
+        dock = self.perturber.dock_error()
+        if dock != (0.0, 0.0, 0.0):
+            settle, at = self._dock_error_path(dock)
+            steps += self._drive_to(settle, at)
+        for _ in range(self._steps_for(self.physics.hold_s)):
+            self._step()
+        notes = []
+        if request.final:
+            moved = self.perturber.move_after_action(
+                self._p, self.scene, self._objects, [self._robot], None, self._riding())
+            if moved is not None:
+                notes.append(moved.describe())
+                for _ in range(self._steps_for(self.physics.settle_s)):
+                    self._step()
+        return ExecuteReply(duration_s=steps * self.physics.dt, holding=self.holding(),
+                            perturbations=notes)
+
+    def _riding(self) -> set[str]:
+        """The objects standing in the tray (touching it)."""
+        if self._tray is None:
+            return set()
+        return {oid for oid, body in self._objects.items()
+                if self._p.getContactPoints(self._tray, body)}
+
     def _execute(self, request: ExecuteRequest) -> ExecuteReply:
+        if request.action.name == NAVIGATE:
+            return self._navigate(request)
         start: Sequence[float] = self.q()
         checked = []
         for name in ("approach", "engage", "retreat"):
@@ -248,13 +290,20 @@ class SimWorld(Perception):
         moved = None
         if request.final:
             moved = self.perturber.move_after_action(
-                self._p, self.scene, self._objects, [self._robot], held
+                self._p, self.scene, self._objects, [self._robot], held, self._riding()
             )
         if moved is not None:
             notes.append(moved.describe())
             for _ in range(self._steps_for(self.physics.settle_s)):
                 self._step()
         return ExecuteReply(duration_s=steps * self.physics.dt, holding=held, perturbations=notes)
+
+    def observe(self) -> Observation:
+        """What perception reports, the base's pose included for a mobile robot."""
+        seen = super().observe()
+        if self._mobile is None:
+            return seen
+        return seen.model_copy(update={"base": self.base_observed(self.perturber.base_noise())})
 
     def perturb_move(
         self, object_id: str, xyz: Sequence[float], rpy: Sequence[float] | None = None

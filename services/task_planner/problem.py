@@ -205,7 +205,11 @@ def _mobile_atoms(request: PlanRequest, types: dict[str, str], init: list[str]) 
     """The bookkeeping of a mobile base's domain: where the base is, the tray's fill,
     the drives' costs (see the domain file)."""
     stations = [s for s in request.surfaces if types[s] == "station"]
-    atoms = [] if any(a.startswith("(near ") for a in init) else ["(lost)"]
+    near = [a[len("(near "):-1] for a in init if a.startswith("(near ")]
+    atoms = [] if near else ["(lost)"]
+    # What the hand holds was taken where the base stands.
+    held = [a[len("(in-hand "):-1] for a in init if a.startswith("(in-hand ")]
+    atoms += [f"(taken-at {a} {t})" for a in held for t in near]
     loaded = sum(a.startswith("(loaded ") for a in init)
     if loaded > request.tray_capacity:
         raise ValueError(

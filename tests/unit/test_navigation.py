@@ -83,11 +83,29 @@ def test_the_drive_is_timed_within_the_base_speed_and_acceleration(robot: RobotM
 
 def test_a_rest_to_rest_straight_drive_takes_the_trapezoid_time() -> None:
     poses: list[BasePose] = [(0.01 * k, 0.0, 0.0) for k in range(201)]  # 2 m ahead
-    times = time_base_path(poses, HUSKY, 0.3)
+    timed, times = time_base_path(poses, HUSKY, 0.3)
     v, a = HUSKY.max_speed, HUSKY.max_acceleration
     assert times[-1] == pytest.approx(2.0 / v + v / a, rel=1e-6)
-    back = time_base_path(list(reversed(poses)), HUSKY, 0.3)
+    assert timed[0] == poses[0] and timed[-1] == poses[-1]
+    # Half way in time is half way along: the trapezoid is symmetric.
+    middle = timed[len(timed) // 2]
+    assert middle[0] == pytest.approx(1.0, abs=0.011)
+    _, back = time_base_path(list(reversed(poses)), HUSKY, 0.3)
     assert back[-1] == pytest.approx(times[-1], rel=1e-6)
+
+
+def test_the_base_stops_where_the_curvature_changes() -> None:
+    """A straight metre, then a quarter turn left on a 0.3 m arc: two pieces, each from
+    rest to rest, the arc no faster than the yaw rate allows."""
+    straight = [(0.02 * k, 0.0, 0.0) for k in range(51)]
+    arc = [(1.0 + 0.3 * math.sin(a), 0.3 - 0.3 * math.cos(a), a)
+           for a in np.linspace(0.0, math.pi / 2, 25)[1:]]
+    timed, times = time_base_path(straight + arc, HUSKY, 0.3)
+    xy = np.array([p[:2] for p in timed])
+    speed = np.linalg.norm(np.diff(xy, axis=0), axis=1) / np.diff(times)
+    joint = int(np.argmin([math.dist(p[:2], (1.0, 0.0)) for p in timed]))
+    assert speed[joint - 1] < 0.05 and speed[joint] < 0.05  # at rest where the arc begins
+    assert speed[joint:].max() <= HUSKY.max_yaw_rate * 0.3 * 1.01
 
 
 def test_same_seed_same_drive_and_a_goal_inside_a_table_is_named(robot: RobotModel) -> None:

@@ -15,7 +15,8 @@
 ; Objects of a PlanRequest are typed `movable`. A station (a table) holds many objects
 ; (pick/place), a slot one (stack/unstack), as in the Non-Monotonic domain.
 ; Bookkeeping that problem.py derives from the request: (hand-empty) iff no inHand
-; fact; (lost) iff no near fact (the base stands at no station, as at the start);
+; fact, and (taken-at a t) for the object a in hand and the station t the base is
+; near; (lost) iff no near fact (the base stands at no station, as at the start);
 ; (free s) for each slot s with nothing on it; the tray's fill as (tray-count nK) over
 ; the counts n0..nC (C the request's tray capacity) chained by (succ nK nK+1); the
 ; functions (travel a b) and (approach b) from the request's travel times. Plans name
@@ -120,10 +121,10 @@
                  (increase (total-cost) 30)))
 
   (:action load
-    :parameters (?a - movable ?r - tray ?t - station ?n ?m - count)
-    :precondition (and (in-hand ?a) (taken-at ?a ?t) (tray-count ?n) (succ ?n ?m))
+    :parameters (?a - movable ?r - tray ?n ?m - count)
+    :precondition (and (in-hand ?a) (tray-count ?n) (succ ?n ?m))
     :effect (and (not (in-hand ?a))
-                 (not (taken-at ?a ?t))
+                 (forall (?t - station) (not (taken-at ?a ?t)))
                  (hand-empty)
                  (loaded ?a)
                  (not (tray-count ?n))
