@@ -44,6 +44,8 @@ def add_condition_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--move-prob", type=float, help="chance an object moves after each action")
     p.add_argument("--grasp-fail-prob", type=float, help="chance a grasp fails")
     p.add_argument("--perception-noise", type=float, help="std dev of perceived positions, m")
+    p.add_argument("--dock-noise", type=float,
+                   help="a mobile base's docking error, std dev per axis, m")
     p.add_argument(
         "--realtime", action="store_true",
         help="execute at the robot's own speed, so wall time is what a real cell would see",
@@ -77,6 +79,7 @@ def run_request(args: argparse.Namespace) -> RunRequest:
         move_prob=args.move_prob,
         grasp_fail_prob=args.grasp_fail_prob,
         perception_noise=args.perception_noise,
+        dock_noise=args.dock_noise,
         grasps_from_above=args.grasps_from_above,
         realtime=args.realtime,
         speculate=args.speculate,

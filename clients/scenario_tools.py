@@ -11,12 +11,15 @@ their slot's.
 from __future__ import annotations
 
 import argparse
-import math
 import random
 from pathlib import Path
 
 import yaml
 
+from clients.reference_files import entry_of as _entry
+from clients.reference_files import rounded as _r
+from clients.reference_files import xyz_of as _xyz
+from clients.sort_clutter_scenes import convert_sort_clutter, generate_sort_clutter
 from proto.scene import (
     Cylinder,
     Goal,
@@ -97,28 +100,6 @@ NM_SLOT_RADIUS = 0.03
 NM_PLACEMENT = (0.3, 0.7, -0.3, 0.7)
 # Where a perturbed object goes (world x, y), as the original moved them.
 NM_MOVE_REGION = (0.3, 0.6, 0.3, 0.6)
-
-
-def _r(v: float) -> float:
-    return round(v, 6)
-
-
-def _xyz(value: object, field: str, n: int) -> tuple[float, ...]:
-    if not isinstance(value, list) or len(value) < n:
-        raise ValueError(f"{field}: expected a list of at least {n} numbers, got {value!r}")
-    try:
-        return tuple(float(v) for v in value[:n])
-    except (TypeError, ValueError):
-        raise ValueError(f"{field}: expected numbers, got {value!r}") from None
-
-
-def _entry(data: dict[str, object], key: str, frame: str | None) -> dict[str, object]:
-    entry = data.get(key)
-    if not isinstance(entry, dict) or "pose" not in entry:
-        raise ValueError(f"{key}: missing, or without a pose")
-    if frame is not None and entry.get("frame_id") != frame:
-        raise ValueError(f"{key}.frame_id: expected {frame!r}, got {entry.get('frame_id')!r}")
-    return entry
 
 
 def _clip(
@@ -217,94 +198,6 @@ def convert_non_monotonic(ref_dir: Path, out_dir: Path) -> int:
     return count
 
 
-# ---------------------------------------------------------------- Sort Clutter
-
-SC_TABLE_SIZE_Z = 0.2
-SC_TABLE_TOP = 0.195
-# id, centre (x, y), size (x, y), dock (x, y, yaw) -- the README's table list. The
-# file poses the clutter in `surface_1`, which the README calls table_3.
-SC_TABLES = (
-    ("table_1", (0.0, 2.0), (1.2, 0.8), (0.0, 0.9, math.pi / 2)),
-    ("table_2", (0.0, -2.0), (1.2, 0.8), (0.0, -0.9, -math.pi / 2)),
-    ("table_3", (2.5, 0.0), (0.8, 1.2), (1.55, 0.0, 0.0)),
-)
-SC_FRAMES = {"surface_1": "table_3", "table_1": "table_1", "table_2": "table_2"}
-SC_COLOURS = ("red", "green", "blue", "yellow")
-
-
-def sort_clutter_scene(name: str, data: dict[str, object], source: str) -> Scene:
-    """The Sort Clutter reference file (parsed YAML) as a scene: each colour's
-    cylinders, posed on the cluttered table, go to that colour's targets (slots on
-    table_1 or table_2), object i of a colour to its target i."""
-    tables = {tid: centre for tid, centre, _, _ in SC_TABLES}
-    slots: dict[str, list[Slot]] = {tid: [] for tid in tables}
-    objects: list[MovableObject] = []
-    goal: dict[str, str] = {}
-    for colour in SC_COLOURS:
-        n_obj = int(str(data.get(f"{colour}_objects")))
-        n_tgt = int(str(data.get(f"{colour}_targets")))
-        if n_obj != n_tgt:
-            raise ValueError(f"{colour}_targets: {n_tgt} targets for {n_obj} objects")
-        for i in range(n_obj):
-            for key in (f"{colour}_{i}", f"{colour}_target_{i}"):
-                entry = _entry(data, key, None)
-                frame = SC_FRAMES.get(str(entry.get("frame_id")))
-                if frame is None:
-                    raise ValueError(f"{key}.frame_id: unknown frame {entry.get('frame_id')!r}")
-                dx, dy, _ = _xyz(entry["pose"], f"{key}.pose", 3)
-                cx, cy = tables[frame]
-                x, y = _r(cx + dx), _r(cy + dy)
-                if key.endswith(f"target_{i}"):
-                    slots[frame].append(Slot(id=key, pose=Pose(xyz=(x, y, SC_TABLE_TOP))))
-                else:
-                    objects.append(
-                        MovableObject(
-                            id=key,
-                            geometry=Cylinder(radius=CYL_RADIUS, height=CYL_HEIGHT),
-                            pose=Pose(xyz=(x, y, _r(SC_TABLE_TOP + 0.001 + CYL_HEIGHT / 2))),
-                            color=colour,
-                        )
-                    )
-            goal[f"{colour}_{i}"] = f"{colour}_target_{i}"
-    surfaces = [
-        Surface(
-            id=tid,
-            kind="table",
-            pose=Pose(xyz=(cx, cy, _r(SC_TABLE_TOP - SC_TABLE_SIZE_Z / 2))),
-            size=(sx, sy, SC_TABLE_SIZE_Z),
-            slots=slots[tid],
-            dock=Pose(xyz=(dx, dy, 0.0), rpy=(0.0, 0.0, _r(yaw))),
-        )
-        for tid, (cx, cy), (sx, sy), (dx, dy, yaw) in SC_TABLES
-    ]
-    return Scene(
-        name=name,
-        source=source,
-        domain="sort_clutter",
-        robot=RobotSpec(name="husky_ur5", base=Pose()),
-        surfaces=surfaces,
-        objects=objects,
-        goal=Goal(on=goal),
-        perturbation=PerturbationModel(move_prob=0.0),
-    )
-
-
-def convert_sort_clutter(ref_file: Path, out_file: Path) -> None:
-    data = yaml.safe_load(ref_file.read_text())
-    if not isinstance(data, dict):
-        raise ValueError(f"{ref_file}: not a mapping")
-    n = sum(int(str(data.get(f"{c}_objects"))) for c in SC_COLOURS)
-    scene = sort_clutter_scene(
-        f"sort_clutter/{n}_cylinders",
-        data,
-        source=(
-            f"RH-TAMP authors' benchmark instance sort_clutter/{ref_file.name}; tables, "
-            "docks and frames from the reference README"
-        ),
-    )
-    dump_scene(scene, out_file)
-
-
 # ---------------------------------------------------------------- new Clutter Table instances
 
 
@@ -353,6 +246,10 @@ def main(argv: list[str] | None = None) -> None:
     sc = sub.add_parser("convert-sort-clutter", help="convert the Sort Clutter instance")
     sc.add_argument("reference", type=Path, help="…/rh-tamp-instances/sort_clutter/final.yaml")
     sc.add_argument("--out", type=Path, default=Path("scenarios/sort_clutter/8_cylinders.yaml"))
+    gsc = sub.add_parser("generate-sort-clutter", help="sample a new Sort Clutter instance")
+    gsc.add_argument("n", type=int, help="cylinders: 4, 8, 12 or 16")
+    gsc.add_argument("--seed", type=int, default=0)
+    gsc.add_argument("--out", type=Path, required=True)
     g = sub.add_parser("generate", help="sample a new Clutter Table instance")
     g.add_argument("n", type=int)
     g.add_argument("--seed", type=int, default=0)
@@ -371,6 +268,9 @@ def main(argv: list[str] | None = None) -> None:
         print(f"converted {convert_non_monotonic(args.reference, args.out)} instances")
     elif args.cmd == "convert-sort-clutter":
         convert_sort_clutter(args.reference, args.out)
+        print(f"wrote {args.out}")
+    elif args.cmd == "generate-sort-clutter":
+        generate_sort_clutter(args.n, args.seed, args.out)
         print(f"wrote {args.out}")
     elif args.cmd == "generate-set":
         sizes = [int(v) for v in args.sizes.split(",") if v.strip()]

@@ -55,6 +55,10 @@ class RunRequest(Message):
     perception_noise: Annotated[StrictFloat, Field(ge=0, le=0.05)] | None = Field(
         default=None, description="std dev of perceived positions, metres"
     )
+    dock_noise: Annotated[StrictFloat, Field(ge=0, le=0.5)] | None = Field(
+        default=None, description="a mobile base's docking error, std dev per axis, metres "
+        "(the scene's perturbation.base_dock_noise)"
+    )
     realtime: StrictBool = Field(
         default=False,
         description="execute at the robot's own speed, so that wall time is what a real "

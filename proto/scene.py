@@ -124,6 +124,9 @@ class MoveModel(_Strict):
     region: tuple[Coord, Coord, Coord, Coord] | None = Field(
         default=None, description="x0, x1, y0, y1 (world)"
     )
+    from_region_only: bool = Field(
+        default=False, description="uniform_region: move only objects standing in the region"
+    )
 
 
 class PerturbationModel(_Strict):

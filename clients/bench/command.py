@@ -156,6 +156,7 @@ def _run(argv: list[str]) -> int:
             args.grasps_from_above,
             args.realtime,
             args.speculate,
+            args.dock_noise,
         )
         trials = expand(
             names,

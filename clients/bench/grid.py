@@ -70,6 +70,7 @@ class Overrides:
     realtime: bool = False
     # The next window worked out while the robot moves (RunRequest.speculate).
     speculate: bool = False
+    dock_noise: float | None = None  # a mobile base's docking error (m, std dev)
 
     def __post_init__(self) -> None:
         for name in ("move_prob", "grasp_fail_prob"):
@@ -110,6 +111,7 @@ class Trial:
             self.overrides.grasps_from_above,
             self.overrides.realtime,
             self.overrides.speculate,
+            self.overrides.dock_noise,
         )
 
     def request(self) -> RunRequest:
@@ -124,6 +126,7 @@ class Trial:
             move_prob=self.overrides.move_prob,
             grasp_fail_prob=self.overrides.grasp_fail_prob,
             perception_noise=self.overrides.perception_noise,
+            dock_noise=self.overrides.dock_noise,
             realtime=self.overrides.realtime,
             speculate=self.overrides.speculate,
             **(
@@ -149,6 +152,7 @@ def trial_key(
     grasps_from_above: str | None = None,
     realtime: bool = False,
     speculate: bool = False,
+    dock_noise: float | None = None,
 ) -> str:
     def f(v: float | None) -> str:
         return "-" if v is None else repr(float(v))
@@ -159,7 +163,8 @@ def trial_key(
     above = [] if grasps_from_above is None else [f"grasps_from_above={grasps_from_above}"]
     paced = ["realtime"] if realtime else []
     ahead = ["speculate"] if speculate else []
-    return "|".join(parts + above + paced + ahead)
+    dock = [] if dock_noise is None else [f"dock_noise={float(dock_noise)!r}"]
+    return "|".join(parts + above + paced + ahead + dock)
 
 
 def natural_key(name: str) -> list[object]:
@@ -234,7 +239,8 @@ def is_static(scene: Scene, overrides: Overrides) -> bool:
     move = p.move_prob if overrides.move_prob is None else overrides.move_prob
     grasp = p.grasp_fail_prob if overrides.grasp_fail_prob is None else overrides.grasp_fail_prob
     noise = p.perception_noise if overrides.perception_noise is None else overrides.perception_noise
-    return move == 0 and grasp == 0 and noise == 0 and p.base_dock_noise == 0
+    dock = p.base_dock_noise if overrides.dock_noise is None else overrides.dock_noise
+    return move == 0 and grasp == 0 and noise == 0 and dock == 0
 
 
 def expand(

@@ -38,6 +38,7 @@ class Grid(BaseModel):
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
+    dock_noise: float | None = None
     grasps_from_above: Literal["never", "last_resort", "always"] | None = None
     realtime: bool = False
     speculate: bool = False
@@ -77,7 +78,7 @@ def set_trials(result_set: ResultSet) -> list[Trial]:
     for g in result_set.grids:
         overrides = Overrides(
             g.move_prob, g.grasp_fail_prob, g.perception_noise, g.grasps_from_above,
-            g.realtime, g.speculate,
+            g.realtime, g.speculate, g.dock_noise,
         )
         for t in expand(
             expand_scenarios(g.scenarios),

@@ -302,7 +302,7 @@ def render(
     for b in benchmarks(recs):
         perturb = sorted(
             {
-                (r.move_prob, r.grasp_fail_prob, r.perception_noise)
+                (r.move_prob, r.grasp_fail_prob, r.perception_noise, r.dock_noise)
                 for r in recs
                 if r.benchmark == b.name
             },
@@ -313,7 +313,8 @@ def render(
             + ", ".join(
                 f"{n}={v}"
                 for n, v in zip(
-                    ("move_prob", "grasp_fail_prob", "perception_noise"), p, strict=True
+                    ("move_prob", "grasp_fail_prob", "perception_noise", "dock_noise"), p,
+                    strict=True,
                 )
                 if v is not None
             )

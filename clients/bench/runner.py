@@ -42,6 +42,7 @@ class TrialRecord(BaseModel):
     move_prob: float | None = None
     grasp_fail_prob: float | None = None
     perception_noise: float | None = None
+    dock_noise: float | None = None  # a mobile base's docking error (Overrides)
     grasps_from_above: str | None = None  # the override, if any (Overrides)
     realtime: bool = False  # execution paced at the robot's speed (Overrides)
     speculate: bool = False  # the next window worked out while the robot moves (Overrides)
@@ -88,6 +89,7 @@ class TrialRecord(BaseModel):
             self.grasps_from_above,
             self.realtime,
             self.speculate,
+            self.dock_noise,
         )
 
     @property
@@ -119,6 +121,7 @@ def record_for(
         move_prob=trial.overrides.move_prob,
         grasp_fail_prob=trial.overrides.grasp_fail_prob,
         perception_noise=trial.overrides.perception_noise,
+        dock_noise=trial.overrides.dock_noise,
         grasps_from_above=trial.overrides.grasps_from_above,
         realtime=trial.overrides.realtime,
         speculate=trial.overrides.speculate,

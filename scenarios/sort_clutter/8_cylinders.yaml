@@ -144,11 +144,12 @@ goal:
   'on': {red_0: red_target_0, red_1: red_target_1, green_0: green_target_0, green_1: green_target_1,
     blue_0: blue_target_0, blue_1: blue_target_1, yellow_0: yellow_target_0, yellow_1: yellow_target_1}
 perturbation:
-  move_prob: 0.0
+  move_prob: 0.2
   move:
-    kind: offset_from_initial
+    kind: uniform_region
     offset: [0.02, 0.02]
-    region: null
+    region: [2.25, 2.55, -0.3, 0.3]
+    from_region_only: true
   grasp_fail_prob: 0.0
   perception_noise: 0.0
-  base_dock_noise: 0.0
+  base_dock_noise: 0.02

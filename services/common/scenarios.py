@@ -90,6 +90,8 @@ def scene_for(request: RunRequest) -> Scene:
         for k in ("move_prob", "grasp_fail_prob", "perception_noise")
         if (v := getattr(request, k)) is not None
     }
+    if request.dock_noise is not None:
+        overrides["base_dock_noise"] = request.dock_noise
     if overrides:
         perturbation = scene.perturbation.model_copy(update=overrides)
         scene = scene.model_copy(update={"perturbation": perturbation})

@@ -17,7 +17,13 @@ from proto.messages import (
 )
 from proto.scene import TRAY_ID, Pose, Scene, Surface
 from services.executive import mobile_facts
-from services.geometry.mobile import base_offset, in_tray, mobile_base, placed_base
+from services.geometry.mobile import (
+    base_offset,
+    in_tray,
+    mobile_base,
+    placed_base,
+    tray_point,
+)
 from services.geometry.poses import axis_tilt
 from services.geometry.predict import predicted_world as predicted_world
 
@@ -75,6 +81,14 @@ def mismatches(
         ):
             continue  # off every support (fallen to the floor): out of play, not news
         d = _dist(o.pose, seen_poses[o.id])
+        riding = in_tray(expected.scene, o.pose) and in_tray(seen.scene, seen_poses[o.id])
+        if riding:
+            # It rode with the base: where it stands in the tray is what matters (the
+            # base's own offset is judged above).
+            here = tray_point(expected.scene, o.pose)
+            there = tray_point(seen.scene, seen_poses[o.id])
+            assert here is not None and there is not None
+            d = math.dist(here, there)
         tilt = axis_tilt(o.pose, seen_poses[o.id])
         if d > tolerance:
             out.append(f"{o.id} moved {d * 100:.1f} cm")

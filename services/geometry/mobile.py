@@ -59,14 +59,23 @@ def tray_surface(base: MobileBase, at: Pose) -> Surface:
 _TRAY_HEIGHT = 0.3
 
 
-def in_tray(scene: Scene, pose: Pose) -> bool:
-    """Whether an object at `pose` stands on the tray (within its outline)."""
+def tray_point(scene: Scene, pose: Pose) -> tuple[float, float, float] | None:
+    """Where `pose` stands in the tray's frame (x, y in the plate, z above its top), or
+    None when the scene has no tray."""
     tray = next((s for s in scene.surfaces if s.id == TRAY_ID), None)
     if tray is None:
-        return False
+        return None
     x, y = _to_local(tray.pose, pose.xyz[0], pose.xyz[1])
-    sx, sy, _ = tray.size
-    above = pose.xyz[2] - tray.top_z()
+    return (x, y, pose.xyz[2] - tray.top_z())
+
+
+def in_tray(scene: Scene, pose: Pose) -> bool:
+    """Whether an object at `pose` stands on the tray (within its outline)."""
+    at = tray_point(scene, pose)
+    if at is None:
+        return False
+    sx, sy, _ = scene.surface(TRAY_ID).size
+    x, y, above = at
     return abs(x) <= sx / 2.0 and abs(y) <= sy / 2.0 and 0.0 <= above <= _TRAY_HEIGHT
 
 

@@ -163,6 +163,17 @@ class Perturber:
         riding = riding or set()
         candidates = [o.id for o in scene.objects
                       if o.id != held and o.id in bodies and o.id not in riding]
+        move = self.model.move
+        if move.kind == "uniform_region" and move.from_region_only and move.region is not None:
+            # Only what still stands in the region changes (a clutter that is shuffled,
+            # not the objects already taken from it).
+            x0, x1, y0, y1 = move.region
+            inside = []
+            for oid in candidates:
+                (x, y, _), _ = p.getBasePositionAndOrientation(bodies[oid])
+                if x0 <= x <= x1 and y0 <= y <= y1:
+                    inside.append(oid)
+            candidates = inside
         if not candidates:
             return None
         obj = scene.object(candidates[int(self._move_rng.integers(len(candidates)))])
@@ -173,7 +184,6 @@ class Perturber:
         before = (float(pos[0]), float(pos[1]))
         rpy = _upright(obj.pose.rpy)
         spots: list[tuple[float, float, float]] = []
-        move = self.model.move
         if move.kind == "offset_from_initial":
             x, y, z = obj.pose.xyz
             spots.append((x + move.offset[0], y + move.offset[1], z))

@@ -303,3 +303,18 @@ def test_schemathesis_finds_no_server_error_and_no_schema_violation(stack: Stack
                     f"{stack.base}/v1/runs/{rec['id']}/cancel", headers=stack.headers, timeout=30
                 )
     assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
+
+
+def test_a_mobile_manipulator_run_sorts_cylinders_in_the_stack(stack: Stack) -> None:
+    """The Husky + UR5 over REST in the compose deployment: Sort Clutter's 4 cylinders,
+    the base driving between the tables with the docking error on."""
+    run_id = stack.submit({"scenario": "sort_clutter/4_cylinders", "robot": "husky_ur5",
+                           "horizon": 4, "seed": 1, "dock_noise": 0.02})
+    events = stack.events(run_id)
+    rec = stack.record(run_id)
+    assert rec["status"] == "succeeded", rec
+    actions = rec["result"]["actions"]
+    assert any(a.startswith("navigate(") for a in actions)
+    assert any(a.startswith("load(") for a in actions)
+    assert any(a.startswith("unload(") for a in actions)
+    assert events[-1]["kind"] == "run_finished"

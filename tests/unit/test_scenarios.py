@@ -15,6 +15,7 @@ from clients.scenario_tools import (
     main,
     non_monotonic_scene,
 )
+from clients.sort_clutter_scenes import generate_sort_clutter
 from proto.messages import Action, CheckRequest, Failure, WorldState
 from proto.scene import Scene
 from services.common.robots import PANDA
@@ -239,3 +240,21 @@ def test_the_committed_validation_set_is_what_generate_set_makes(tmp_path: Path)
     assert made == sorted(p.relative_to(committed) for p in committed.rglob("*.yaml"))
     for rel in made:
         assert (out / rel).read_text() == (committed / rel).read_text(), rel
+
+
+@pytest.mark.parametrize("n", [4, 12])
+def test_generated_sort_clutter_scenes_are_what_their_seed_gives(n: int, tmp_path: Path) -> None:
+    out = tmp_path / f"{n}.yaml"
+    generate_sort_clutter(n, n, out)
+    scene = load_scene(str(out))
+    assert scene == load_scene(f"sort_clutter/{n}_cylinders")
+    assert len(scene.objects) == n and scene.robot.name == "husky_ur5"
+    spots = [o.pose.xyz[:2] for o in scene.objects]
+    assert all(math.dist(a, b) >= 0.06 - 1e-9 for i, a in enumerate(spots) for b in spots[:i])
+    x0, x1, y0, y1 = scene.perturbation.move.region or (0.0, 0.0, 0.0, 0.0)
+    assert all(x0 <= x <= x1 and y0 <= y <= y1 for x, y in spots)  # in table_3's clutter
+    for obj, target in scene.goal.on.items():
+        colour = obj.split("_")[0]
+        table = "table_1" if colour in ("red", "green") else "table_2"
+        assert target in {s.id for s in scene.surface(table).slots}
+    assert scene.perturbation.move_prob == 0.2 and scene.perturbation.base_dock_noise == 0.02

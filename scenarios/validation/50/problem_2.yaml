@@ -377,6 +377,7 @@ perturbation:
     kind: offset_from_initial
     offset: [0.02, 0.02]
     region: null
+    from_region_only: false
   grasp_fail_prob: 0.0
   perception_noise: 0.0
   base_dock_noise: 0.0

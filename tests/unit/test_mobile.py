@@ -1,0 +1,162 @@
+"""Mobile manipulation across the services' cores: a window with drives bound from the
+base poses the reasoner chooses, a drive executed in physics with cylinders riding in
+the tray, the docking error, and the executive telling a base off its pose."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from proto.messages import Action, ActionGeometry, CheckRequest, ExecuteRequest, MotionRequest
+from proto.messages import WorldState as State
+from proto.scene import Pose, Scene
+from services.common.scenarios import load_scene
+from services.executive.mobile_facts import base_facts
+from services.executive.state import (
+    BASE_POSITION_TOLERANCE,
+    mismatches,
+    observed_world,
+    symbolic_facts,
+)
+from services.geometry.collision import CollisionWorld
+from services.geometry.footprint import FootprintChecker
+from services.geometry.mobile import in_tray, plane_pose, station_at, with_base, with_tray
+from services.geometry.predict import predicted_world
+from services.geometry.robot import RobotModel, load_robot
+from services.motion_planner.core import plan_motion
+from services.reasoner.base_poses import DEFAULT_BASE_OPTIONS
+from services.reasoner.core import check
+from services.simulator.world import SimWorld
+
+
+@pytest.fixture(scope="module")
+def robot() -> RobotModel:
+    return load_robot("husky_ur5")
+
+
+def act(name: str, *args: str) -> Action:
+    return Action(name=name, args=list(args))
+
+
+def calm(scene: Scene, dock_noise: float = 0.0) -> Scene:
+    """The scene with no perturbation but the given docking error."""
+    p = scene.perturbation.model_copy(update={"move_prob": 0.0, "base_dock_noise": dock_noise})
+    return scene.model_copy(update={"perturbation": p})
+
+
+SORT_TWO = [
+    act("navigate", "table_3"), act("pick", "red_0", "table_3"), act("load", "red_0", "tray"),
+    act("pick", "green_0", "table_3"), act("load", "green_0", "tray"),
+    act("navigate", "table_1"), act("unload", "red_0", "tray"),
+    act("stack", "red_0", "red_target_0"),
+]
+
+
+def test_a_window_with_drives_is_bound_from_the_base_poses_it_chooses(robot: RobotModel) -> None:
+    scene = with_tray(load_scene("sort_clutter/8_cylinders"))
+    reply = check(CheckRequest(state=State(scene=scene, q=list(robot.home)), actions=SORT_TWO,
+                               seed=3))
+    assert reply.failure is None, reply.failure
+    assert [g.action for g in reply.geometry] == SORT_TWO
+    world = State(scene=scene, q=list(robot.home))
+    margin = DEFAULT_BASE_OPTIONS.dock_clearance
+    strict = FootprintChecker(robot, scene, np.asarray(robot.home), margin)
+    for g in reply.geometry:
+        if g.action.name == "navigate":
+            assert g.base is not None
+            # Near the station it drives to, clear of everything by the docking margin.
+            assert station_at(with_base(world.scene, g.base)) == g.action.args[0]
+            assert strict(plane_pose(g.base))
+        else:
+            # Every arm action is bound from the base pose of its leg.
+            tool = CollisionWorld(robot, world).tool_pose(g.q)
+            if g.action.name in ("pick", "unload"):
+                target = np.array(world.scene.object(g.object_id).pose.xyz)
+                assert np.linalg.norm(tool.translation - target) < 0.01
+        world = predicted_world(world, g)
+    assert world.scene.object("red_0").pose.xyz[:2] == pytest.approx((0.07, 1.8), abs=0.01)
+    assert in_tray(world.scene, world.scene.object("green_0").pose)
+
+
+def _drive_with_load(robot: RobotModel, dock_noise: float, seed: int = 1
+                     ) -> tuple[SimWorld, State, ActionGeometry]:
+    """A world with four cylinders in the tray, driven from table_3's side to table_1."""
+    scene = calm(with_tray(load_scene("sort_clutter/8_cylinders")), dock_noise)
+    start = Pose(xyz=(1.55, 0.0, 0.0))
+    scene = with_base(scene, start)
+    tray = scene.surface("tray")
+    spots = {"red_0": (-0.08, -0.08), "red_1": (0.08, -0.08), "green_0": (-0.08, 0.08),
+             "green_1": (0.08, 0.08)}
+    objects = [
+        o.model_copy(update={"pose": Pose(xyz=(tray.pose.xyz[0] + spots[o.id][0],
+                                               tray.pose.xyz[1] + spots[o.id][1],
+                                               tray.top_z() + 0.1005))})
+        if o.id in spots else o
+        for o in scene.objects
+    ]
+    scene = scene.model_copy(update={"objects": objects})
+    state = State(scene=scene, q=list(robot.home))
+    reply = check(CheckRequest(state=state, actions=[act("navigate", "table_1")], seed=2))
+    assert reply.failure is None
+    return SimWorld(scene, seed=seed), state, reply.geometry[0]
+
+
+def _execute(world: SimWorld, state: State, g: ActionGeometry) -> float:
+    m = plan_motion(MotionRequest(state=state, geometry=g, seed=1))
+    assert m.status == "ok" and m.drive is not None, m.failure
+    assert m.approach is not None and m.engage is not None and m.retreat is not None
+    reply = world.execute(ExecuteRequest(
+        run_id="r1", action=g.action, object_id=g.object_id, gripper="open",
+        approach=m.approach, engage=m.engage, retreat=m.retreat, drive=m.drive))
+    return reply.duration_s
+
+
+def test_cylinders_in_the_tray_ride_a_drive_upright(robot: RobotModel) -> None:
+    world, state, g = _drive_with_load(robot, dock_noise=0.0)
+    try:
+        duration = _execute(world, state, g)
+        seen = observed_world(state.scene, world.observe())
+        assert duration > 3.0  # a real drive, 2.5 m and a quarter turn
+        assert seen.scene.robot.base.xyz[:2] == pytest.approx(g.base.xyz[:2], abs=1e-6)  # type: ignore[union-attr]
+        for oid in ("red_0", "red_1", "green_0", "green_1"):
+            pose = seen.scene.object(oid).pose
+            assert in_tray(seen.scene, pose), oid
+            assert max(abs(pose.rpy[0]), abs(pose.rpy[1])) < 0.05, oid  # upright
+        # The symbolic state after the drive: at table_1, four loaded, none on a table.
+        facts = {str(f) for f in base_facts(seen) + symbolic_facts(seen)}
+        assert "(near table_1)" in facts and "(loaded red_0)" in facts
+        assert not any(f.startswith("(on red_0") for f in facts)
+    finally:
+        world.close()
+
+
+def test_the_docking_error_is_seeded_and_a_base_off_its_pose_is_a_mismatch(
+    robot: RobotModel,
+) -> None:
+    ends = []
+    for seed in (1, 1, 2):
+        world, state, g = _drive_with_load(robot, dock_noise=0.03, seed=seed)
+        try:
+            _execute(world, state, g)
+            ends.append(plane_pose(observed_world(state.scene, world.observe()).scene.robot.base))
+        finally:
+            world.close()
+    assert g.base is not None
+    planned = plane_pose(g.base)
+    assert ends[0] == ends[1] and ends[0] != ends[2]  # the same seed docks the same
+    assert math.dist(ends[0][:2], planned[:2]) > 1e-3  # off its pose
+
+    expected = predicted_world(state, g)
+
+    def seen_at(dx: float) -> State:
+        x, y, yaw = planned
+        moved = with_base(expected.scene, Pose(xyz=(x + dx, y, 0.0), rpy=(0.0, 0.0, yaw)))
+        return expected.model_copy(update={"scene": moved})
+
+    beyond = mismatches(expected, seen_at(BASE_POSITION_TOLERANCE + 0.01))
+    assert beyond and beyond[0].startswith("the base stands 4.0 cm")
+    # Under the tolerance nothing differs: the cylinders in the tray moved with the base
+    # and are compared where they stand in it.
+    assert mismatches(expected, seen_at(BASE_POSITION_TOLERANCE - 0.01)) == []
