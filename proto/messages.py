@@ -264,6 +264,7 @@ class WorldFrame(Message):
     q: list[float] = Field(description="the arm's joint positions")
     fingers: list[float] = []
     objects: dict[str, Pose] = {}
+    base: Pose | None = Field(default=None, description="a mobile base's pose (exact)")
 
 
 # A frame of a scene at its object limit is ~30 kB of JSON; far larger is not a frame.

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 
-from proto.messages import PLACE_ACTIONS, Action, Fact, Failure, WorldState
+from proto.messages import NAVIGATE, PICK_ACTIONS, PLACE_ACTIONS, Action, Fact, Failure, WorldState
 from proto.scene import MovableObject
 from services.executive.state import support_of
 
@@ -107,7 +107,11 @@ class Knowledge:
         # pick(a, _) negates obstructs(a, *) and leaveClear(*, a) (the domain's effects);
         # keep the KB in step so a later re-plan does not move `a` again for a blockage
         # it no longer causes, nor lift `a` again only to free the slot it kept clear.
-        if action.name in ("pick", "unstack"):
+        if action.name == NAVIGATE:
+            # Obstructions were learned from where the base stood; from its new pose
+            # they are unknown (the authors' code cleared them on arrival too).
+            self._facts = {k: f for k, f in self._facts.items() if f.name != "obstructs"}
+        if action.name in PICK_ACTIONS:
             moved = action.args[0]
             self._facts = {
                 k: f

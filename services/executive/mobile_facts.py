@@ -18,6 +18,9 @@ from services.geometry.mobile import (
     stations,
 )
 
+# How far a re-dock is priced as driving (m): along a table's side, about its half.
+REDOCK_M = 0.5
+
 
 def typing_facts(scene: Scene) -> list[Fact]:
     out = [Fact(name="station", args=[s.id]) for s in stations(scene)]
@@ -54,9 +57,9 @@ def travel_estimates(scene: Scene) -> list[Travel]:
     out = [Travel(target=t.id, seconds=_drive_s(base, edge_distance(t, here))) for t in tables]
     for a in tables:
         for b in tables:
-            if a.id != b.id:
-                metres = math.dist(a.pose.xyz[:2], b.pose.xyz[:2])
-                out.append(Travel(source=a.id, target=b.id, seconds=_drive_s(base, metres)))
+            # From a station to itself: a re-dock, a short drive along the table.
+            metres = math.dist(a.pose.xyz[:2], b.pose.xyz[:2]) if a.id != b.id else REDOCK_M
+            out.append(Travel(source=a.id, target=b.id, seconds=_drive_s(base, metres)))
     return out
 
 

@@ -221,6 +221,9 @@ def time_base_path(poses: list[BasePose], base: MobileBase, turning_radius: floa
             out_poses.append((float(row[0]), float(row[1]), _wrapped(float(row[2]))))
             out_times.append(t0 + tau)
     out_poses[-1] = poses[-1]
+    if len(out_poses) == 1:  # no way to go: the base stands still for one sample
+        out_poses.append(poses[-1])
+        out_times.append(sample_dt)
     return out_poses, out_times
 
 

@@ -142,6 +142,10 @@ class BaseDrive:
         start = np.array([x, y, yaw])
         return start + ease[:, None] * (goal - start), k * DOCK_SETTLE_S
 
+    def base_frame_pose(self) -> Pose | None:
+        """The base's exact pose (for viewers), None for a fixed arm."""
+        return None if self._mobile is None else floor_pose(self._base_pose)
+
     def base_observed(self, noise: tuple[float, float, float]) -> Pose | None:
         if self._mobile is None:
             return None

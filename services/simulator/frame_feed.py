@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Protocol
 from proto.messages import WorldFrame
 
 if TYPE_CHECKING:
-    from services.simulator.perception import Perception
+    from services.simulator.world import SimWorld
 
 log = logging.getLogger(__name__)
 
@@ -45,7 +45,7 @@ class FrameFeed:
         self.every_steps = max(1, every_steps)
         self.seq = 0
 
-    def tick(self, world: Perception, steps: int) -> None:
+    def tick(self, world: SimWorld, steps: int) -> None:
         if steps % self.every_steps:
             return
         try:
@@ -59,6 +59,7 @@ class FrameFeed:
                     q=world.q(),
                     fingers=world.fingers(),
                     objects=world.object_poses(),
+                    base=world.base_frame_pose(),
                 )
             )
             self.seq += 1

@@ -10,8 +10,8 @@ from services.task_planner.problem import PddlProblem, build_problem
 
 # Action names as the domain files spell them; a domain may rename its own
 # (`DomainSpec.renamed`) into the shared vocabulary.
-ACTIONS = frozenset({"pick", "place", "stack", "unstack", "navigate", "approach", "load",
-                     "unload"})
+ACTIONS = frozenset({"pick", "place", "stack", "unstack", "navigate", "approach", "redock",
+                     "load", "unload"})
 
 
 def _to_action(step: downward.PlanStep, problem: PddlProblem) -> Action:

@@ -95,9 +95,10 @@ DOMAINS: dict[str, DomainSpec] = {
         # (docs/decisions/0036-sort-clutter-domain.md).
         search="eager_wastar([ff()], w=2)",
         mobile=True,
-        renamed={"approach": "navigate"},
+        renamed={"approach": "navigate", "redock": "navigate"},
         # The station a slot lies on, and the tray's counts, are the planner's own.
-        kept_args={"navigate": (1,), "approach": (0,), "stack": (0, 1), "unstack": (0, 1),
+        kept_args={"navigate": (1,), "approach": (0,), "redock": (0,), "stack": (0, 1),
+                   "unstack": (0, 1),
                    "load": (0, 1), "unload": (0, 1)},
     ),
 }
@@ -231,7 +232,7 @@ def _mobile_atoms(request: PlanRequest, types: dict[str, str], init: list[str]) 
 
     for b in stations:
         atoms.append(f"(= (approach {b.lower()}) {cost(None, b)})")
-        atoms += [f"(= (travel {a.lower()} {b.lower()}) {cost(a, b)})" for a in stations if a != b]
+        atoms += [f"(= (travel {a.lower()} {b.lower()}) {cost(a, b)})" for a in stations]
     return atoms
 
 

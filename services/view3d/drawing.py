@@ -13,7 +13,8 @@ import numpy as np
 import pinocchio as pin
 
 from proto.messages import WorldFrame
-from proto.scene import Box, MovableObject, Pose, Scene
+from proto.scene import TRAY_ID, Box, MovableObject, Pose, Scene
+from services.geometry.mobile import placed_base
 from services.geometry.transforms import pose_to_se3
 from services.view3d.robot_mesh import joint_configuration, robot_urdf
 
@@ -119,8 +120,9 @@ class SceneDrawing:
         self._shown_targets: Targets = Targets()
         o = options
         self._api.add_grid("/floor", width=o.floor_size_m, height=o.floor_size_m)
+        self._surfaces: dict[str, object] = {}
         for s in scene.surfaces:
-            self._api.add_box(
+            self._surfaces[s.id] = self._api.add_box(
                 f"/surfaces/{s.id}",
                 color=o.table_colour,
                 dimensions=np.array(s.size),
@@ -131,9 +133,10 @@ class SceneDrawing:
             obj.id: self._add_object(_object_node(obj.id), obj, obj.pose) for obj in scene.objects
         }
         base = scene.robot.base
-        self._api.add_frame(
+        self._root = self._api.add_frame(
             "/robot", show_axes=False, position=np.array(base.xyz), wxyz=wxyz(base)
         )
+        self._tray = next((s for s in scene.surfaces if s.id == TRAY_ID), None)
         self._urdf: ViserUrdf = ViserUrdf(
             target, robot_urdf(scene.robot.name), root_node_name="/robot"
         )
@@ -155,6 +158,15 @@ class SceneDrawing:
 
     def apply(self, frame: WorldFrame) -> None:
         """Robot and objects where `frame` has them; objects it omits stay put."""
+        if frame.base is not None:
+            # A mobile base: the robot and its tray where the base stands.
+            self._root.position = np.array(frame.base.xyz)
+            self._root.wxyz = wxyz(frame.base)
+            if self._tray is not None:
+                moved = placed_base(self.scene, frame.base).surface(TRAY_ID)
+                tray = self._surfaces[TRAY_ID]
+                tray.position = np.array(moved.pose.xyz)  # type: ignore[attr-defined]
+                tray.wxyz = wxyz(moved.pose)  # type: ignore[attr-defined]
         self._urdf.update_cfg(
             joint_configuration(self.scene.robot.name, self._actuated, frame.q, frame.fingers)
         )

@@ -64,6 +64,8 @@ class Replay:
                 self.within[f.args[0]] = f.args[1]
             elif f.name == "obstructs":
                 self.obstructs.add((f.args[0], f.args[1]))
+            elif f.name == "near":
+                self.near = f.args[0]
 
     def _reachable(self, a: str) -> bool:
         return not any(x == a for _, x in self.obstructs)
@@ -72,7 +74,11 @@ class Replay:
         name, args = action.name, action.args
         if name == "navigate":
             assert self.hand is None, "drives with something in hand"
-            assert args[0] in STATIONS and args[0] != self.near
+            assert args[0] in STATIONS
+            # A drive to where the base stands re-docks: the obstructions were seen from
+            # the old pose.
+            if args[0] == self.near:
+                self.obstructs = set()
             self.near, self.drives = args[0], self.drives + 1
         elif name in ("pick", "unstack"):
             a, b = args
@@ -164,3 +170,14 @@ def test_near_takes_a_station_only() -> None:
     request.init.append(fact("near", "red_target_0"))
     with pytest.raises(ValueError, match=r"^init\[\d+\].args\[0\]: 'red_target_0' is not in"):
         build_problem(request)
+
+
+def test_a_cycle_of_obstructions_at_the_station_is_left_by_re_docking() -> None:
+    """From where the base stands, red_0 blocks green_0 and green_0 blocks red_0: no
+    order of picks helps, a new base pose at the same table does."""
+    request = sort_request(4, [("red_0", "green_0"), ("green_0", "red_0")])
+    request.init.append(fact("near", "table_3"))
+    reply = solve(request)
+    assert reply.status == "solved"
+    assert reply.plan[0] == Action(name="navigate", args=["table_3"])
+    replayed(request, reply.plan)

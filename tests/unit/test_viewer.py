@@ -196,3 +196,26 @@ def test_a_replay_plays_every_frame_the_simulator_sends_and_thins_denser_feeds()
     assert [f.seq for f in frames_to_play(reversed(sent), 0.1)] == list(range(200))
     dense = [WorldFrame(run_id="r", seq=k, sim_time_s=k * 0.02, q=[0.0]) for k in range(50)]
     assert [f.seq for f in frames_to_play(dense, 0.1)] == list(range(0, 50, 5))
+
+
+def test_a_mobile_base_and_its_tray_are_drawn_where_the_frames_put_them() -> None:
+    import viser
+
+    from proto.scene import Pose
+    from services.common.scenarios import load_scene
+    from services.geometry.mobile import placed_base, with_tray
+    from services.view3d.drawing import SceneDrawing
+
+    scene = with_tray(load_scene("sort_clutter/4_cylinders"))
+    server = viser.ViserServer(host="127.0.0.1", port=0, verbose=False)
+    try:
+        drawing = SceneDrawing(server, scene)
+        base = Pose(xyz=(1.2, -0.4, 0.0), rpy=(0.0, 0.0, 0.7))
+        drawing.apply(WorldFrame(run_id="r", seq=0, q=[0.0] * 6, fingers=[0.0, 0.0], base=base))
+        assert tuple(drawing._root.position) == pytest.approx(base.xyz)  # type: ignore[attr-defined]
+        tray = placed_base(scene, base).surface("tray")
+        drawn = drawing._surfaces["tray"].position  # type: ignore[attr-defined]
+        assert tuple(drawn) == pytest.approx(tray.pose.xyz)
+        assert tuple(drawn) != pytest.approx(scene.surface("tray").pose.xyz)
+    finally:
+        server.stop()

@@ -19,7 +19,8 @@
 ; near; (lost) iff no near fact (the base stands at no station, as at the start);
 ; (free s) for each slot s with nothing on it; the tray's fill as (tray-count nK) over
 ; the counts n0..nC (C the request's tray capacity) chained by (succ nK nK+1); the
-; functions (travel a b) and (approach b) from the request's travel times. Plans name
+; functions (travel a b) and (approach b) from the request's travel times ((travel t t)
+; is a re-dock at t). `redock(t)` and `approach(t)` become navigate(t). Plans name
 ; load and unload by their object and the tray.
 ;
 ; Costs are estimated robot time in tenths of a second: a drive costs its travel time,
@@ -63,6 +64,14 @@
     :precondition (and (lost) (hand-empty))
     :effect (and (not (lost)) (near ?to)
                  (increase (total-cost) (approach ?to))))
+
+  ; A new base pose at the station the base stands at. What blocked the arm was
+  ; learned from the old pose, and is unknown from the new one.
+  (:action redock
+    :parameters (?t - station)
+    :precondition (and (near ?t) (hand-empty))
+    :effect (and (forall (?o - movable ?x - thing) (not (obstructs ?o ?x)))
+                 (increase (total-cost) (travel ?t ?t))))
 
   (:action pick
     :parameters (?a - movable ?t - station)
