@@ -6,8 +6,9 @@ from __future__ import annotations
 import math
 
 from proto.messages import NAVIGATE, PICK_ACTIONS, PLACE_ACTIONS, Action, Fact, Failure, WorldState
-from proto.scene import MovableObject
+from proto.scene import MovableObject, Scene
 from services.executive.state import support_of
+from services.geometry.mobile import station_of
 
 # m: an object that the predicted window has not touched stands exactly where it was
 # observed; one it moves is centimetres away at the least.
@@ -103,14 +104,21 @@ class Knowledge:
         }
         return caught
 
-    def executed(self, action: Action) -> None:
+    def executed(self, action: Action, scene: Scene | None = None) -> None:
         # pick(a, _) negates obstructs(a, *) and leaveClear(*, a) (the domain's effects);
         # keep the KB in step so a later re-plan does not move `a` again for a blockage
         # it no longer causes, nor lift `a` again only to free the slot it kept clear.
-        if action.name == NAVIGATE:
-            # Obstructions were learned from where the base stood; from its new pose
-            # they are unknown (the authors' code cleared them on arrival too).
-            self._facts = {k: f for k, f in self._facts.items() if f.name != "obstructs"}
+        if action.name == NAVIGATE and scene is not None:
+            # What blocked the station's objects and slots was seen from an earlier
+            # pose there; from the new one it is unknown (the authors' code cleared
+            # obstructions on arrival too; the domain's drives do the same).
+            station = action.args[0]
+            here = {o.id for o in scene.objects
+                    if station_of(scene, support_of(scene, o.pose) or "") == station}
+            here |= {s.id for s in scene.surfaces if s.id == station}
+            here |= {sl.id for s in scene.surfaces if s.id == station for sl in s.slots}
+            self._facts = {k: f for k, f in self._facts.items()
+                           if not (f.name == "obstructs" and f.args[1] in here)}
         if action.name in PICK_ACTIONS:
             moved = action.args[0]
             self._facts = {

@@ -75,10 +75,11 @@ class Replay:
         if name == "navigate":
             assert self.hand is None, "drives with something in hand"
             assert args[0] in STATIONS
-            # A drive to where the base stands re-docks: the obstructions were seen from
-            # the old pose.
-            if args[0] == self.near:
-                self.obstructs = set()
+            # Arriving (or re-docking) at a station, what blocked its objects and slots
+            # was seen from an earlier pose: it is forgotten.
+            here = {x for x, s in self.on.items() if s == args[0]}
+            here |= {s for s, t in self.within.items() if t == args[0]}
+            self.obstructs = {(o, x) for o, x in self.obstructs if x not in here}
             self.near, self.drives = args[0], self.drives + 1
         elif name in ("pick", "unstack"):
             a, b = args

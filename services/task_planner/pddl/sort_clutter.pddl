@@ -52,10 +52,14 @@
     (travel ?from ?to - station) - number
     (approach ?to - station) - number)
 
+  ; Arriving at a station from another, the base stands at a new pose there: what was
+  ; seen to block its objects and slots from an earlier visit is unknown again.
   (:action navigate
     :parameters (?from ?to - station)
     :precondition (and (near ?from) (hand-empty) (not (near ?to)))
     :effect (and (not (near ?from)) (near ?to)
+                 (forall (?o ?x - movable) (when (on ?x ?to) (not (obstructs ?o ?x))))
+                 (forall (?o - movable ?s - slot) (when (within ?s ?to) (not (obstructs ?o ?s))))
                  (increase (total-cost) (travel ?from ?to))))
 
   ; The first drive, from wherever the base stands (at no station).
@@ -65,12 +69,13 @@
     :effect (and (not (lost)) (near ?to)
                  (increase (total-cost) (approach ?to))))
 
-  ; A new base pose at the station the base stands at. What blocked the arm was
-  ; learned from the old pose, and is unknown from the new one.
+  ; A new base pose at the station the base stands at: what blocked the arm at its
+  ; objects and slots was learned from the old pose, and is unknown from the new one.
   (:action redock
     :parameters (?t - station)
     :precondition (and (near ?t) (hand-empty))
-    :effect (and (forall (?o - movable ?x - thing) (not (obstructs ?o ?x)))
+    :effect (and (forall (?o ?x - movable) (when (on ?x ?t) (not (obstructs ?o ?x))))
+                 (forall (?o - movable ?s - slot) (when (within ?s ?t) (not (obstructs ?o ?s))))
                  (increase (total-cost) (travel ?t ?t))))
 
   (:action pick
