@@ -67,7 +67,7 @@ class Execution(Recovery):
         # object and put it back where it stood in the way
         # (docs/decisions/0005-key-space-and-stateless-workers.md).
         self.cache.pop(str(g.action), None)
-        self.kb.executed(g.action, world.scene)
+        self.kb.executed(g.action)
         return self._observe(), g
 
     def _carry(

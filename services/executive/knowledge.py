@@ -6,13 +6,16 @@ from __future__ import annotations
 import math
 
 from proto.messages import NAVIGATE, PICK_ACTIONS, PLACE_ACTIONS, Action, Fact, Failure, WorldState
-from proto.scene import MovableObject, Scene
+from proto.scene import MovableObject
 from services.executive.state import support_of
-from services.geometry.mobile import station_of
 
 # m: an object that the predicted window has not touched stands exactly where it was
 # observed; one it moves is centimetres away at the least.
 MOVED_DISTANCE = 1e-3
+
+
+# Obstruction facts: seen from every base pose tried, or from where a mobile base stands.
+OBSTRUCTIONS = frozenset({"obstructs", "obstructsHere"})
 
 
 class Knowledge:
@@ -29,7 +32,8 @@ class Knowledge:
         self._facts.clear()
 
     def learn(
-        self, failure: Failure, world: WorldState, now: WorldState | None = None
+        self, failure: Failure, world: WorldState, now: WorldState | None = None,
+        from_here: bool = False,
     ) -> list[Fact]:
         """obstructs(o, target) for each obstructor; and where an obstructor stands on a
         slot and blocks an object, leaveClear(slot, target): that slot must stay empty
@@ -43,8 +47,13 @@ class Knowledge:
         of it, and obstructs(o, target) would be false of where o is now. Where nothing
         else would say it (a set-down it blocks, or o on a table spot, whose binding the
         loop draws again), obstructs(o, target) is learned as before
-        (docs/decisions/0021-where-the-window-puts-it.md)."""
+        (docs/decisions/0021-where-the-window-puts-it.md).
+
+        `from_here`: the failure was seen from where a mobile base stands, not from every
+        base pose the reasoner tried near its station; it is learned as
+        obstructsHere(o, target), which the base's next drive forgets."""
         now = now or world
+        blocks = "obstructsHere" if from_here else "obstructs"
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
         objects_now = {o.id: o for o in now.scene.objects}
@@ -80,7 +89,7 @@ class Knowledge:
             if failure.target in objects and where in slots:
                 facts.append(Fact(name="leaveClear", args=[str(where), failure.target]))
             if not (facts and (o == held_now or _moved(objects.get(o), objects_now.get(o)))):
-                facts.insert(0, Fact(name="obstructs", args=[o, failure.target]))
+                facts.insert(0, Fact(name=blocks, args=[o, failure.target]))
             for f in facts:
                 if str(f) not in self._facts:
                     self._facts[str(f)] = f
@@ -94,38 +103,32 @@ class Knowledge:
         the reasoner looks for grasps blocked by others instead."""
         edges: dict[str, set[str]] = {}
         for f in self._facts.values():
-            if f.name == "obstructs":
+            if f.name in OBSTRUCTIONS:
                 edges.setdefault(f.args[0], set()).add(f.args[1])
         caught = {n for n in edges if _reaches(edges, n, n)}
         self._facts = {
             k: f
             for k, f in self._facts.items()
-            if not (f.name == "obstructs" and f.args[0] in caught and f.args[1] in caught)
+            if not (f.name in OBSTRUCTIONS and f.args[0] in caught and f.args[1] in caught)
         }
         return caught
 
-    def executed(self, action: Action, scene: Scene | None = None) -> None:
+    def executed(self, action: Action) -> None:
         # pick(a, _) negates obstructs(a, *) and leaveClear(*, a) (the domain's effects);
         # keep the KB in step so a later re-plan does not move `a` again for a blockage
         # it no longer causes, nor lift `a` again only to free the slot it kept clear.
-        if action.name == NAVIGATE and scene is not None:
-            # What blocked the station's objects and slots was seen from an earlier
-            # pose there; from the new one it is unknown (the authors' code cleared
-            # obstructions on arrival too; the domain's drives do the same).
-            station = action.args[0]
-            here = {o.id for o in scene.objects
-                    if station_of(scene, support_of(scene, o.pose) or "") == station}
-            here |= {s.id for s in scene.surfaces if s.id == station}
-            here |= {sl.id for s in scene.surfaces if s.id == station for sl in s.slots}
-            self._facts = {k: f for k, f in self._facts.items()
-                           if not (f.name == "obstructs" and f.args[1] in here)}
+        if action.name == NAVIGATE:
+            # What was seen blocking from the base's old pose is unknown from its new
+            # one (the authors' code cleared obstructions on arrival; the domain's
+            # drives do the same); what blocked from every pose tried stays.
+            self._facts = {k: f for k, f in self._facts.items() if f.name != "obstructsHere"}
         if action.name in PICK_ACTIONS:
             moved = action.args[0]
             self._facts = {
                 k: f
                 for k, f in self._facts.items()
                 if not (
-                    (f.name == "obstructs" and f.args[0] == moved)
+                    (f.name in OBSTRUCTIONS and f.args[0] == moved)
                     or (f.name == "leaveClear" and f.args[1] == moved)
                 )
             }

@@ -4,7 +4,7 @@ last resort), and failures learned as predicates of the knowledge base."""
 
 from __future__ import annotations
 
-from proto.messages import Action, CheckReply, Failure, WorldState
+from proto.messages import NAVIGATE, Action, CheckReply, Failure, WorldState
 from services.executive.calls import Calls
 from services.executive.settings import RunFailed
 from services.executive.state import plan_request, predicted_world, support_of
@@ -113,7 +113,7 @@ class Recovery(Calls):
         # The cached binding is the one that has no path: re-used, it would fail the
         # same way, so the retry draws a new grasp or placement.
         self.cache.pop(str(failure.action), None)
-        self._learn(failure, world, world)
+        self._learn(failure, world, world, from_here=self._mobile())
 
     def _check_failed(self, world: WorldState, checked: CheckReply) -> None:
         assert checked.failure is not None
@@ -122,15 +122,24 @@ class Recovery(Calls):
         for g in checked.geometry:
             if g.action.name == "place" and g.object_id in checked.failure.obstructors:
                 self.cache.pop(str(g.action), None)
-        self._learn(checked.failure, _world_at_failure(world, checked), world)
+        # Bound after a drive, the failing action was tried from every base pose the
+        # reasoner sampled near its station; bound from where the base stands, only
+        # from there.
+        driven = any(g.action.name == NAVIGATE for g in checked.geometry)
+        self._learn(checked.failure, _world_at_failure(world, checked), world,
+                    from_here=self._mobile() and not driven)
+
+    def _mobile(self) -> bool:
+        return self.scene.domain == "sort_clutter"
 
     def _learn(
-        self, failure: Failure, world: WorldState, now: WorldState | None = None
+        self, failure: Failure, world: WorldState, now: WorldState | None = None,
+        from_here: bool = False,
     ) -> None:
         """Failure causes become predicates; the task is then re-planned (from `now`,
         by default `world`)."""
         now = now or world
-        new = self.kb.learn(failure, world, now)
+        new = self.kb.learn(failure, world, now, from_here)
         self.replans += 1
         if new:
             self._fruitless = 0

@@ -79,6 +79,7 @@ DOMAINS: dict[str, DomainSpec] = {
             "on": _ON,
             "inHand": _IN_HAND,
             "obstructs": _OBSTRUCTS,
+            "obstructsHere": FactSpec("obstructs-here", ("object", "thing")),
             "near": FactSpec("near", ("station",)),
             "loaded": FactSpec("loaded", ("object",)),
             "within": FactSpec("within", ("slot", "station")),

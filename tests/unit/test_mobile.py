@@ -162,20 +162,20 @@ def test_the_docking_error_is_seeded_and_a_base_off_its_pose_is_a_mismatch(
     assert mismatches(expected, seen_at(BASE_POSITION_TOLERANCE - 0.01)) == []
 
 
-def test_arriving_at_a_station_forgets_what_blocked_its_objects_only(robot: RobotModel) -> None:
+def test_a_drive_forgets_what_blocked_from_the_old_pose_alone(robot: RobotModel) -> None:
     from proto.messages import Failure
     from services.executive.knowledge import Knowledge
 
     scene = with_tray(load_scene("sort_clutter/8_cylinders"))
-    # blue_0 stands on table_3; blue_target_0 is a slot of table_2.
     world = State(scene=scene, q=list(robot.home))
     kb = Knowledge()
-    for target, by in (("blue_0", "red_0"), ("blue_target_0", "yellow_1")):
-        kb.learn(Failure(action_index=0, action=act("pick", "x", "y"), reason="obstructed",
-                         obstructors=[by], target=target), world)
-    assert {str(f) for f in kb.facts} == {"(obstructs red_0 blue_0)",
-                                            "(obstructs yellow_1 blue_target_0)"}
-    kb.executed(act("navigate", "table_2"), scene)
-    assert {str(f) for f in kb.facts} == {"(obstructs red_0 blue_0)"}
-    kb.executed(act("navigate", "table_3"), scene)
+    for target, by, here in (("blue_0", "red_0", True), ("blue_1", "yellow_1", False)):
+        kb.learn(Failure(action_index=0, action=act("pick", target, "table_3"),
+                         reason="obstructed", obstructors=[by], target=target), world,
+                 from_here=here)
+    assert {str(f) for f in kb.facts} == {"(obstructsHere red_0 blue_0)",
+                                            "(obstructs yellow_1 blue_1)"}
+    kb.executed(act("navigate", "table_3"))
+    assert {str(f) for f in kb.facts} == {"(obstructs yellow_1 blue_1)"}
+    kb.executed(act("pick", "yellow_1", "table_3"))
     assert kb.facts == []

@@ -50,6 +50,7 @@ class Replay:
     on: dict[str, str] = field(default_factory=dict)
     within: dict[str, str] = field(default_factory=dict)
     obstructs: set[tuple[str, str]] = field(default_factory=set)
+    obstructs_here: set[tuple[str, str]] = field(default_factory=set)
     near: str | None = None
     hand: str | None = None
     taken_at: str | None = None
@@ -64,22 +65,22 @@ class Replay:
                 self.within[f.args[0]] = f.args[1]
             elif f.name == "obstructs":
                 self.obstructs.add((f.args[0], f.args[1]))
+            elif f.name == "obstructsHere":
+                self.obstructs_here.add((f.args[0], f.args[1]))
             elif f.name == "near":
                 self.near = f.args[0]
 
     def _reachable(self, a: str) -> bool:
-        return not any(x == a for _, x in self.obstructs)
+        return not any(x == a for _, x in self.obstructs | self.obstructs_here)
 
     def step(self, action: Action) -> None:
         name, args = action.name, action.args
         if name == "navigate":
             assert self.hand is None, "drives with something in hand"
             assert args[0] in STATIONS
-            # Arriving (or re-docking) at a station, what blocked its objects and slots
-            # was seen from an earlier pose: it is forgotten.
-            here = {x for x, s in self.on.items() if s == args[0]}
-            here |= {s for s, t in self.within.items() if t == args[0]}
-            self.obstructs = {(o, x) for o, x in self.obstructs if x not in here}
+            # From the new pose (another station's, or a re-dock), what was seen
+            # blocking from the old pose alone is unknown.
+            self.obstructs_here = set()
             self.near, self.drives = args[0], self.drives + 1
         elif name in ("pick", "unstack"):
             a, b = args
@@ -88,6 +89,7 @@ class Replay:
             del self.on[a]
             self.hand, self.taken_at = a, self.near
             self.obstructs = {(o, x) for o, x in self.obstructs if o != a}
+            self.obstructs_here = {(o, x) for o, x in self.obstructs_here if o != a}
         elif name in ("place", "stack"):
             a, b = args
             assert self.hand == a and self._reachable(b)
@@ -176,9 +178,28 @@ def test_near_takes_a_station_only() -> None:
 def test_a_cycle_of_obstructions_at_the_station_is_left_by_re_docking() -> None:
     """From where the base stands, red_0 blocks green_0 and green_0 blocks red_0: no
     order of picks helps, a new base pose at the same table does."""
-    request = sort_request(4, [("red_0", "green_0"), ("green_0", "red_0")])
-    request.init.append(fact("near", "table_3"))
+    request = sort_request(4)
+    # Blue and yellow are sorted already: only red_0 and green_0 stand on table_3.
+    sorted_ = {"blue_0": "blue_target_0", "yellow_0": "yellow_target_0"}
+    request.init = [f for f in request.init
+                    if not (f.name == "on" and f.args[0] in sorted_)]
+    request.init += [fact("on", o, s) for o, s in sorted_.items()]
+    request.init += [fact("near", "table_3"), fact("obstructsHere", "red_0", "green_0"),
+                     fact("obstructsHere", "green_0", "red_0")]
     reply = solve(request)
     assert reply.status == "solved"
     assert reply.plan[0] == Action(name="navigate", args=["table_3"])
     replayed(request, reply.plan)
+
+
+def test_what_blocked_from_every_pose_tried_survives_the_drives() -> None:
+    """obstructs(o, x) was seen from every base pose the reasoner tried: no drive makes
+    it go away, so o is moved first, whatever the drives."""
+    request = sort_request(4, [("red_0", "green_0")])
+    request.init.append(fact("near", "table_3"))
+    reply = solve(request)
+    assert reply.status == "solved"
+    replay = replayed(request, reply.plan)  # never picks green_0 while red_0 blocks it
+    picks = [a.args[0] for a in reply.plan if a.name == "pick"]
+    assert picks.index("red_0") < picks.index("green_0")
+    assert replay.drives >= 2

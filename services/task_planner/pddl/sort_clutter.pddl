@@ -7,6 +7,8 @@
 ;   on(a, b)               (on a b)          movable a stands on station or slot b
 ;   inHand(a)              (in-hand a)       the gripper holds a
 ;   obstructs(o, x)        (obstructs o x)   o blocks reaching object, station or slot x
+;                                             from every base pose the reasoner tried
+;   obstructsHere(o, x)    (obstructs-here o x)  the same, seen from where the base stands
 ;   near(t)                (near t)          the base stands where the arm works on t
 ;   loaded(a)              (loaded a)        a rides in the tray
 ;   within(s, t)           (within s t)      slot s lies on station t
@@ -41,6 +43,7 @@
     (hand-empty)
     (free ?s - slot)
     (obstructs ?o - movable ?x - thing)
+    (obstructs-here ?o - movable ?x - thing)
     (near ?t - station)
     (lost)
     (within ?s - slot ?t - station)
@@ -52,14 +55,14 @@
     (travel ?from ?to - station) - number
     (approach ?to - station) - number)
 
-  ; Arriving at a station from another, the base stands at a new pose there: what was
-  ; seen to block its objects and slots from an earlier visit is unknown again.
+  ; The base stands at a new pose after any drive: what was seen blocking from the old
+  ; pose alone (obstructs-here) is unknown again; what blocked from every pose tried
+  ; (obstructs) stays.
   (:action navigate
     :parameters (?from ?to - station)
     :precondition (and (near ?from) (hand-empty) (not (near ?to)))
     :effect (and (not (near ?from)) (near ?to)
-                 (forall (?o ?x - movable) (when (on ?x ?to) (not (obstructs ?o ?x))))
-                 (forall (?o - movable ?s - slot) (when (within ?s ?to) (not (obstructs ?o ?s))))
+                 (forall (?o - movable ?x - thing) (not (obstructs-here ?o ?x)))
                  (increase (total-cost) (travel ?from ?to))))
 
   ; The first drive, from wherever the base stands (at no station).
@@ -69,13 +72,11 @@
     :effect (and (not (lost)) (near ?to)
                  (increase (total-cost) (approach ?to))))
 
-  ; A new base pose at the station the base stands at: what blocked the arm at its
-  ; objects and slots was learned from the old pose, and is unknown from the new one.
+  ; A new base pose at the station the base stands at (see navigate).
   (:action redock
     :parameters (?t - station)
     :precondition (and (near ?t) (hand-empty))
-    :effect (and (forall (?o ?x - movable) (when (on ?x ?t) (not (obstructs ?o ?x))))
-                 (forall (?o - movable ?s - slot) (when (within ?s ?t) (not (obstructs ?o ?s))))
+    :effect (and (forall (?o - movable ?x - thing) (not (obstructs-here ?o ?x)))
                  (increase (total-cost) (travel ?t ?t))))
 
   (:action pick
@@ -83,13 +84,15 @@
     :precondition (and (on ?a ?t)
                        (hand-empty)
                        (near ?t)
-                       (not (exists (?o - movable) (obstructs ?o ?a))))
+                       (not (exists (?o - movable) (obstructs ?o ?a)))
+                       (not (exists (?o - movable) (obstructs-here ?o ?a))))
     :effect (and (in-hand ?a)
                  (taken-at ?a ?t)
                  (not (hand-empty))
                  (not (on ?a ?t))
                  ; once lifted away, a blocks nothing it used to block
                  (forall (?x - thing) (not (obstructs ?a ?x)))
+                 (forall (?x - thing) (not (obstructs-here ?a ?x)))
                  (increase (total-cost) 30)))
 
   (:action place
@@ -97,7 +100,8 @@
     :precondition (and (in-hand ?a)
                        (taken-at ?a ?t)
                        (near ?t)
-                       (not (exists (?o - movable) (obstructs ?o ?t))))
+                       (not (exists (?o - movable) (obstructs ?o ?t)))
+                       (not (exists (?o - movable) (obstructs-here ?o ?t))))
     :effect (and (not (in-hand ?a))
                  (not (taken-at ?a ?t))
                  (hand-empty)
@@ -110,13 +114,15 @@
                        (hand-empty)
                        (near ?t)
                        (within ?s ?t)
-                       (not (exists (?o - movable) (obstructs ?o ?a))))
+                       (not (exists (?o - movable) (obstructs ?o ?a)))
+                       (not (exists (?o - movable) (obstructs-here ?o ?a))))
     :effect (and (in-hand ?a)
                  (taken-at ?a ?t)
                  (not (hand-empty))
                  (not (on ?a ?s))
                  (free ?s)
                  (forall (?x - thing) (not (obstructs ?a ?x)))
+                 (forall (?x - thing) (not (obstructs-here ?a ?x)))
                  (increase (total-cost) 30)))
 
   (:action stack
@@ -126,7 +132,8 @@
                        (free ?s)
                        (near ?t)
                        (within ?s ?t)
-                       (not (exists (?o - movable) (obstructs ?o ?s))))
+                       (not (exists (?o - movable) (obstructs ?o ?s)))
+                       (not (exists (?o - movable) (obstructs-here ?o ?s))))
     :effect (and (not (in-hand ?a))
                  (not (taken-at ?a ?t))
                  (hand-empty)
