@@ -87,6 +87,17 @@ def _targets(scene: Scene, actions: list[Action]) -> list[tuple[float, float]]:
     return points
 
 
+def _promise(reply: CheckReply) -> tuple[int, int, int]:
+    """How near a leg came to binding from one base pose: the actions bound, then a
+    failure with something movable to blame over one with none (the task planner can
+    act on the first), then the fewest to move. The failure reported for a leg is that
+    of its most promising pose, not of the first one tried."""
+    f = reply.failure
+    if f is None:
+        return (len(reply.geometry), 1, 0)
+    return (len(reply.geometry), 1 if f.obstructors else 0, -len(f.obstructors))
+
+
 def _shifted(failure: Failure, offset: int) -> Failure:
     return failure.model_copy(update={"action_index": failure.action_index + offset})
 
@@ -142,7 +153,7 @@ def check_with_drives(request: CheckRequest, options: ReasonerOptions,
                                                options.base)]:
             there = WorldState(scene=with_base(state.scene, base), q=home, held=None)
             got = sub(there, leg.actions, offset)
-            if best is None or len(got.geometry) > len(best[2].geometry):
+            if best is None or _promise(got) > _promise(best[2]):
                 best = (base, there, got)
             if got.failure is None:
                 break
