@@ -8,6 +8,7 @@ from proto.messages import NAVIGATE, Action, CheckReply, Failure, WorldState
 from services.executive.calls import Calls
 from services.executive.settings import RunFailed
 from services.executive.state import plan_request, predicted_world, support_of
+from services.geometry.poses import is_lying
 
 
 class Recovery(Calls):
@@ -23,6 +24,13 @@ class Recovery(Calls):
                 and self._cycle_breaks < self.settings.max_cycle_breaks
                 and (caught := self.kb.break_cycles())
             ):
+                if self._lying(world, caught) and self._last_resort(
+                    f"obstructions among {', '.join(sorted(caught))}, one of them lying"
+                ):
+                    # A knocked-over cylinder against an upright one: level grasps of
+                    # either touch the other from every side, so no re-sample breaks
+                    # the cycle; from above, one of them comes free.
+                    continue
                 if caught in self._broken and self._resets < self.settings.max_resets:
                     # The same objects block each other again with the same samples
                     # protected: breaking it once more would only repeat it.
@@ -65,6 +73,10 @@ class Recovery(Calls):
             elapsed_s=reply.elapsed_s,
         )
         return reply.plan
+
+    @staticmethod
+    def _lying(world: WorldState, ids: set[str]) -> bool:
+        return any(is_lying(o.pose) for o in world.scene.objects if o.id in ids)
 
     def _reset(self, why: str) -> None:
         self._resets += 1

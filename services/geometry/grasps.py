@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from proto.scene import Cylinder
+from services.geometry.poses import LYING_TILT
 from services.geometry.transforms import translation
 
 APPROACH_STANDOFF = 0.08  # m back along the approach for pick pre_q and place post_q
@@ -29,15 +30,14 @@ FALLBACK_HEIGHT_FRACTIONS = (0.7, 0.9)
 # table-height side grasps on the first IK attempt than the flipped one (x up), on both
 # arms (docs/decisions/0008-robots-and-tool-frames.md).
 TOOL_X_ALONG_AXIS = -1.0
-# A cylinder whose axis is this far (rad) from vertical lies on its side (one knocked
-# over). Its side grasps around the axis include the ones from above; with the tool on
+# A cylinder lying on its side (LYING_TILT from vertical, one knocked over): its side
+# grasps around the axis include the ones from above; with the tool on
 # the axis, a 0.015 m radius puts the fingertips into the table (the Panda's reach
 # ~0.012 m past its tool frame, the 2F-85-like pads' 0.019 m), so the tool stops back
 # along the approach: the first of these that clears the table. The pads are
 # parallel, so they still close on the widest points, at the axis height, while it
 # stays within their half-length (Panda ~0.009 m, UR5 gripper 0.019 m). The grasp is
 # the same transform as an upright side grasp: the object is set down upright.
-LYING_TILT = 1.0
 LYING_STANDOFFS = (0.006, 0.012)
 
 

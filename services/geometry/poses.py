@@ -9,6 +9,11 @@ import numpy as np
 
 from proto.scene import Pose
 
+# A cylinder whose axis is this far (rad) from vertical lies on its side (one knocked
+# over): the grasps around a lying axis (grasps.py) and the executive's answer to a
+# blockage it is part of (recovery.py) both start there.
+LYING_TILT = 1.0
+
 
 def z_axis(pose: Pose) -> np.ndarray:
     """The z axis of a pose's rotation: the third column of Rz(yaw) Ry(pitch) Rx(roll),
@@ -23,3 +28,7 @@ def z_axis(pose: Pose) -> np.ndarray:
 def axis_tilt(a: Pose, b: Pose) -> float:
     """The angle (rad) between the z axes of two poses (a cylinder's axis)."""
     return float(math.acos(max(-1.0, min(1.0, float(z_axis(a) @ z_axis(b))))))
+
+
+def is_lying(pose: Pose) -> bool:
+    return axis_tilt(pose, Pose()) > LYING_TILT

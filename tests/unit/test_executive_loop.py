@@ -746,6 +746,29 @@ def test_a_dead_end_turns_grasps_from_above_on_as_a_last_resort() -> None:
     assert not any("object_4" in a for a in first.actions)
 
 
+class LyingBlocksEachOther(BlockEachOther):
+    """As BlockEachOther, with object_4 knocked over (lying on its side)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        x, y, _ = self.poses["object_4"].xyz
+        self.poses["object_4"] = Pose(xyz=(x, y, 0.01), rpy=(math.pi / 2, 0.0, 0.0))
+
+
+def test_a_cycle_with_a_lying_cylinder_turns_grasps_from_above_on_at_once() -> None:
+    """Level grasps of a knocked-over cylinder and its upright neighbour touch each
+    other from every side: no re-sample breaks that cycle, so no reset is spent on it."""
+    result, events = _run(LyingBlocksEachOther(), horizon=4)
+    assert result.status == "succeeded", result.message
+    replans = [m for k, m in events if k == "replan"]
+    resort = next(i for i, m in enumerate(replans) if "last resort" in m)
+    assert "one of them lying" in replans[resort]
+    assert not any("reset" in m or "form a cycle" in m for m in replans[:resort])
+    # Upright, the same cycle is broken and reset first (the paper's grasps longer).
+    _, upright = _run(BlockEachOther(), horizon=4)
+    assert any("form a cycle" in m for k, m in upright if k == "replan")
+
+
 def test_a_set_down_with_nobody_to_blame_is_learned_as_cannot_stack() -> None:
     from proto.messages import WorldState
     from services.executive.knowledge import Knowledge
