@@ -75,7 +75,7 @@ class BaseDrive:
     def _init_base(self, base: MobileBase | None) -> None:
         self._mobile = base
         self._base_pose: BasePose = plane_pose(self.scene.robot.base)
-        self._base_velocity = (0.0, 0.0, 0.0)  # vx, vy, yaw rate
+        self._held_at: BasePose | None = None  # where _hold_base last put the base
         self._tray: int | None = None
         if base is None:
             return
@@ -108,7 +108,11 @@ class BaseDrive:
 
     def _hold_base(self) -> None:
         """Put the base and its tray where the base is, moving as the base moves (called
-        before every physics step of a mobile world)."""
+        before every physics step of a mobile world; a base standing still is left
+        alone, as a fixed arm's is)."""
+        if self._base_pose == self._held_at:
+            return
+        self._held_at = self._base_pose
         x, y, yaw = self._base_pose
         quat = pybullet.getQuaternionFromEuler([0.0, 0.0, yaw])
         self._p.resetBasePositionAndOrientation(self._robot, [x, y, 0.0], quat)
@@ -123,12 +127,10 @@ class BaseDrive:
         n = max(1, math.ceil(times[-1] / dt - 1e-9))
         at = np.minimum(np.arange(n + 1) * dt, times[-1])
         track = np.column_stack([np.interp(at, times, poses[:, j]) for j in range(3)])
-        for here, there in zip(track[:-1], track[1:], strict=True):
-            self._base_velocity = tuple(float(v) for v in (there - here) / dt)  # type: ignore[assignment]
+        for here in track[:-1]:
             self._base_pose = (float(here[0]), float(here[1]), float(here[2]))
             self._step()
         self._base_pose = (float(track[-1][0]), float(track[-1][1]), float(track[-1][2]))
-        self._base_velocity = (0.0, 0.0, 0.0)
         return n
 
     def _dock_error_path(self, error: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
