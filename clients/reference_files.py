@@ -3,6 +3,10 @@ with a pose and a frame, values rounded to what the files can mean."""
 
 from __future__ import annotations
 
+# The benchmarks' cylinders (every family of the reference instances), metres.
+CYL_RADIUS = 0.015
+CYL_HEIGHT = 0.20
+
 
 def rounded(v: float) -> float:
     return round(v, 6)

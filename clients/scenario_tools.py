@@ -16,6 +16,7 @@ from pathlib import Path
 
 import yaml
 
+from clients.reference_files import CYL_HEIGHT, CYL_RADIUS
 from clients.reference_files import entry_of as _entry
 from clients.reference_files import rounded as _r
 from clients.reference_files import xyz_of as _xyz
@@ -34,8 +35,6 @@ from proto.scene import (
 )
 from services.common.scenarios import dump_scene
 
-CYL_RADIUS = 0.015
-CYL_HEIGHT = 0.20
 TABLE_TOP = -0.005
 TABLE = Surface(
     id="table",

@@ -17,7 +17,7 @@ from pathlib import Path
 
 import yaml
 
-from clients.reference_files import entry_of, rounded, xyz_of
+from clients.reference_files import CYL_HEIGHT, CYL_RADIUS, entry_of, rounded, xyz_of
 from proto.scene import (
     Cylinder,
     Goal,
@@ -31,9 +31,6 @@ from proto.scene import (
     Surface,
 )
 from services.common.scenarios import dump_scene
-
-CYL_RADIUS = 0.015
-CYL_HEIGHT = 0.20
 
 SC_TABLE_SIZE_Z = 0.2
 SC_TABLE_TOP = 0.195

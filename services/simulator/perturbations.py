@@ -126,19 +126,11 @@ class Perturber:
 
     def dock_error(self) -> tuple[float, float, float]:
         """Where a drive stops off its planned pose: x, y (m, base frame), yaw (rad)."""
-        std = self.model.base_dock_noise
-        if std <= 0.0:
-            return (0.0, 0.0, 0.0)
-        dx, dy, dyaw = self._dock_rng.normal(0.0, 1.0, 3)
-        return (float(dx) * std, float(dy) * std, float(dyaw) * std * YAW_PER_METRE)
+        return _base_error(self._dock_rng, self.model.base_dock_noise)
 
     def base_noise(self) -> tuple[float, float, float]:
         """Perception's error on the base pose (the same size as on objects)."""
-        std = self.model.perception_noise
-        if std <= 0.0:
-            return (0.0, 0.0, 0.0)
-        dx, dy, dyaw = self._base_noise_rng.normal(0.0, 1.0, 3)
-        return (float(dx) * std, float(dy) * std, float(dyaw) * std * YAW_PER_METRE)
+        return _base_error(self._base_noise_rng, self.model.perception_noise)
 
     # ------------------------------------------------------------------ moves
 
@@ -207,3 +199,12 @@ class Perturber:
         p.resetBasePositionAndOrientation(body, pos, quat)
         p.resetBaseVelocity(body, lin, ang)
         return None
+
+
+def _base_error(rng: np.random.Generator, std: float) -> tuple[float, float, float]:
+    """A base pose error of `std` metres per axis and `YAW_PER_METRE` times that in yaw
+    (no draw when `std` is 0, so a world without the error draws nothing)."""
+    if std <= 0.0:
+        return (0.0, 0.0, 0.0)
+    dx, dy, dyaw = rng.normal(0.0, 1.0, 3)
+    return (float(dx) * std, float(dy) * std, float(dyaw) * std * YAW_PER_METRE)
