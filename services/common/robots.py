@@ -9,6 +9,7 @@ which file each world loads (`urdf_path`, `srdf_path`).
 
 from __future__ import annotations
 
+import importlib.util
 import sysconfig
 from dataclasses import dataclass
 from pathlib import Path
@@ -66,10 +67,13 @@ class ParallelGripper:
 
 
 def pybullet_data_dir() -> Path:
-    """The folder of the pybullet_data wheel (the Husky's URDF and meshes)."""
-    import pybullet_data  # a data-only package: no physics engine is loaded
-
-    return Path(pybullet_data.getDataPath())
+    """The folder of the pybullet_data wheel (the Husky's URDF and meshes). Found by
+    its import spec: the service images keep only its `husky` folder, which leaves a
+    namespace package without the wheel's `getDataPath`."""
+    spec = importlib.util.find_spec("pybullet_data")
+    if spec is None or not spec.submodule_search_locations:
+        raise FileNotFoundError("pybullet_data is not installed")
+    return Path(next(iter(spec.submodule_search_locations)))
 
 
 @dataclass(frozen=True)
