@@ -81,11 +81,7 @@ def in_tray(scene: Scene, pose: Pose) -> bool:
 
 def with_tray(scene: Scene) -> Scene:
     """`scene` with its robot's tray in place (or as given, for a fixed arm)."""
-    base = mobile_base(scene)
-    if base is None:
-        return scene
-    others = [s for s in scene.surfaces if s.id != TRAY_ID]
-    return scene.model_copy(update={"surfaces": [*others, tray_surface(base, scene.robot.base)]})
+    return scene if mobile_base(scene) is None else placed_base(scene, scene.robot.base)
 
 
 def placed_base(scene: Scene, at: Pose) -> Scene:
@@ -117,8 +113,7 @@ def with_base(scene: Scene, at: Pose) -> Scene:
 
 def base_offset(a: Pose, b: Pose) -> tuple[float, float]:
     """How far apart two base poses are: metres in the plane, radians of yaw."""
-    yaw = (b.rpy[2] - a.rpy[2] + math.pi) % (2.0 * math.pi) - math.pi
-    return math.dist(a.xyz[:2], b.xyz[:2]), abs(yaw)
+    return math.dist(a.xyz[:2], b.xyz[:2]), abs(math.remainder(b.rpy[2] - a.rpy[2], 2.0 * math.pi))
 
 
 def arm_root_xy(base: MobileBase, at: Pose) -> tuple[float, float]:
@@ -146,11 +141,3 @@ def station_at(scene: Scene) -> str | None:
     root = arm_root_xy(base, scene.robot.base)
     best = min(((edge_distance(s, root), s.id) for s in stations(scene)), default=None)
     return best[1] if best is not None and best[0] <= NEAR_REACH else None
-
-
-def station_of(scene: Scene, support: str) -> str | None:
-    """The station a support belongs to: a table itself, or the table a slot lies on."""
-    for s in stations(scene):
-        if s.id == support or any(slot.id == support for slot in s.slots):
-            return s.id
-    return None

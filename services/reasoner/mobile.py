@@ -6,6 +6,7 @@ the leg's actions are reasoned from that planned pose, not from where the base s
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -22,7 +23,7 @@ from proto.messages import (
     WorldState,
 )
 from proto.scene import Pose, Scene
-from services.geometry.mobile import station_of, stations, with_base
+from services.geometry.mobile import stations, with_base
 from services.geometry.predict import predicted_world
 from services.geometry.robot import load_robot
 from services.reasoner.base_poses import base_candidates
@@ -148,9 +149,11 @@ def check_with_drives(request: CheckRequest, options: ReasonerOptions,
         hinted = [h.base for h in request.hints if h.action == leg.navigate and h.base is not None]
         rng = np.random.default_rng([request.seed % (1 << 64), leg.start])
         best: tuple[Pose, WorldState, CheckReply] | None = None
-        for base in [*hinted, *base_candidates(robot, state.scene, station,
-                                               _targets(state.scene, leg.actions), rng,
-                                               options.base)]:
+        # Lazily: a candidate is made (and its footprint checked) only if the ones
+        # before it failed.
+        candidates = base_candidates(robot, state.scene, station,
+                                     _targets(state.scene, leg.actions), rng, options.base)
+        for base in itertools.chain(hinted, candidates):
             there = WorldState(scene=with_base(state.scene, base), q=home, held=None)
             got = sub(there, leg.actions, offset)
             if best is None or _promise(got) > _promise(best[2]):
@@ -164,7 +167,7 @@ def check_with_drives(request: CheckRequest, options: ReasonerOptions,
                                         f"{options.base.dock_clearance:g} m"))
         base, there, got = best
         geometry.append(ActionGeometry(
-            action=leg.navigate, object_id=station_of(scene, station) or station,
+            action=leg.navigate, object_id=station,
             pre_q=home, q=home, post_q=home, grasp=Pose(), object_pose=Pose(), base=base))
         geometry += got.geometry
         if got.failure is not None:

@@ -21,6 +21,7 @@ from proto.messages import Trajectory
 from proto.scene import Pose, Scene
 from services.common.robots import MobileBase
 from services.geometry.mobile import BasePose, floor_pose, plane_pose, tray_surface
+from services.simulator.frames import Transform, to_transform
 from services.simulator.physics import PhysicsParams
 
 # Heavy enough that the cylinders standing in it barely push it off its pose.
@@ -79,11 +80,8 @@ class BaseDrive:
         self._tray: int | None = None
         if base is None:
             return
-        tray = tray_surface(base, self.scene.robot.base)
-        half = [v / 2.0 for v in tray.size]
+        half = [v / 2.0 for v in base.tray_size]
         shape = self._p.createCollisionShape(pybullet.GEOM_BOX, halfExtents=half)
-        self._tray_local = (base.tray_centre[0], base.tray_centre[1],
-                            base.tray_centre[2] - base.tray_size[2] / 2.0)
         pos, quat = self._tray_place()
         self._tray = int(self._p.createMultiBody(baseMass=TRAY_MASS, baseCollisionShapeIndex=shape,
                                                  basePosition=pos, baseOrientation=quat))
@@ -95,12 +93,10 @@ class BaseDrive:
             quat))
         self._hold_base()
 
-    def _tray_place(self) -> tuple[list[float], tuple[float, ...]]:
-        x, y, yaw = self._base_pose
-        lx, ly, lz = self._tray_local
-        c, s = math.cos(yaw), math.sin(yaw)
-        quat = tuple(pybullet.getQuaternionFromEuler([0.0, 0.0, yaw]))
-        return [x + lx * c - ly * s, y + lx * s + ly * c, lz], quat
+    def _tray_place(self) -> Transform:
+        """Where the tray's plate stands for the base's pose (the scene's tray surface)."""
+        assert self._mobile is not None
+        return to_transform(tray_surface(self._mobile, floor_pose(self._base_pose)).pose)
 
     @property
     def base_pose(self) -> BasePose:
@@ -119,7 +115,7 @@ class BaseDrive:
         if self._tray is None:
             return
         pos, orn = self._tray_place()
-        self._p.changeConstraint(self._tray_hold, pos, orn, maxForce=TRAY_HOLD_FORCE)
+        self._p.changeConstraint(self._tray_hold, list(pos), orn, maxForce=TRAY_HOLD_FORCE)
 
     def _drive_to(self, poses: np.ndarray, times: np.ndarray) -> int:
         """Follow the timed base path; the steps taken."""

@@ -238,16 +238,22 @@ class SimWorld(Perception, BaseDrive):
             steps += self._drive_to(settle, at)
         for _ in range(self._steps_for(self.physics.hold_s)):
             self._step()
-        notes = []
-        if request.final:
-            moved = self.perturber.move_after_action(
-                self._p, self.scene, self._objects, [self._robot], None, self._riding())
-            if moved is not None:
-                notes.append(moved.describe())
-                for _ in range(self._steps_for(self.physics.settle_s)):
-                    self._step()
-        return ExecuteReply(duration_s=steps * self.physics.dt, holding=self.holding(),
-                            perturbations=notes)
+        held = self.holding()
+        notes = self._perturb_after(request, held)
+        return ExecuteReply(duration_s=steps * self.physics.dt, holding=held, perturbations=notes)
+
+    def _perturb_after(self, request: ExecuteRequest, held: str | None) -> list[str]:
+        """The scene's perturbation after an action's last leg, the world let settle."""
+        if not request.final:
+            return []
+        moved = self.perturber.move_after_action(
+            self._p, self.scene, self._objects, [self._robot], held, self._riding()
+        )
+        if moved is None:
+            return []
+        for _ in range(self._steps_for(self.physics.settle_s)):
+            self._step()
+        return [moved.describe()]
 
     def _riding(self) -> set[str]:
         """The objects standing in the tray (touching it)."""
@@ -284,18 +290,8 @@ class SimWorld(Perception, BaseDrive):
         for _ in range(self._steps_for(self.physics.hold_s)):
             self._step()
         held = self.holding()
-        notes = []
-        if fails:
-            notes.append(f"grasp of {request.object_id} failed: {GRASP_FAILURE}")
-        moved = None
-        if request.final:
-            moved = self.perturber.move_after_action(
-                self._p, self.scene, self._objects, [self._robot], held, self._riding()
-            )
-        if moved is not None:
-            notes.append(moved.describe())
-            for _ in range(self._steps_for(self.physics.settle_s)):
-                self._step()
+        notes = [f"grasp of {request.object_id} failed: {GRASP_FAILURE}"] if fails else []
+        notes += self._perturb_after(request, held)
         return ExecuteReply(duration_s=steps * self.physics.dt, holding=held, perturbations=notes)
 
     def observe(self) -> Observation:

@@ -203,16 +203,20 @@ def _surface_types(request: PlanRequest, spec: DomainSpec, objects: set[str]) ->
     return types
 
 
-def _mobile_atoms(request: PlanRequest, types: dict[str, str], init: list[str]) -> list[str]:
+def _mobile_atoms(request: PlanRequest, types: dict[str, str]) -> list[str]:
     """The bookkeeping of a mobile base's domain: where the base is, the tray's fill,
-    the drives' costs (see the domain file)."""
+    the drives' costs (see the domain file). The init facts are checked already."""
+
+    def args(name: str) -> list[str]:
+        # dict.fromkeys: a fact repeated in the request counts once.
+        return list(dict.fromkeys(f.args[0].lower() for f in request.init if f.name == name))
+
     stations = [s for s in request.surfaces if types[s] == "station"]
-    near = [a[len("(near "):-1] for a in init if a.startswith("(near ")]
+    near = args("near")
     atoms = [] if near else ["(lost)"]
     # What the hand holds was taken where the base stands.
-    held = [a[len("(in-hand "):-1] for a in init if a.startswith("(in-hand ")]
-    atoms += [f"(taken-at {a} {t})" for a in held for t in near]
-    loaded = sum(a.startswith("(loaded ") for a in init)
+    atoms += [f"(taken-at {a} {t})" for a in args("inHand") for t in near]
+    loaded = len(args("loaded"))
     if loaded > request.tray_capacity:
         raise ValueError(
             f"init: {loaded} objects loaded, over tray_capacity {request.tray_capacity}"
@@ -268,7 +272,7 @@ def build_problem(request: PlanRequest) -> PddlProblem:
     init += [f"(free {s.lower()})" for s in request.surfaces
              if types[s] == "slot" and s not in occupied]
     if spec.mobile:
-        init += _mobile_atoms(request, types, init)
+        init += _mobile_atoms(request, types)
     goal: list[str] = []
     for i, fact in enumerate(request.goal):
         fs = _check_fact(f"goal[{i}]", fact, spec, objects, types)
