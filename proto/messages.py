@@ -148,7 +148,10 @@ class ActionGeometry(Message):
     placement: Pose | None = Field(default=None, description="object pose after a place")
     object_pose: Pose = Field(description="object pose when the binding was computed")
     base: Pose | None = Field(
-        default=None, description="navigate: where the base is to stand (the scene's robot.base)"
+        default=None,
+        description="navigate: where the base is to stand (the scene's robot.base); any "
+        "other action of a mobile robot: where the base stood when it was bound (its arm "
+        "configurations are for that base pose)",
     )
 
 

@@ -18,7 +18,7 @@ from proto.messages import (
 )
 from services.executive.recovery import Recovery
 from services.executive.state import mismatches
-from services.geometry.poses import axis_tilt
+from services.geometry.poses import LIFT_HEIGHT, axis_tilt
 
 EMPTY_TRAJECTORY = Trajectory(t=[], q=[])
 
@@ -68,7 +68,46 @@ class Execution(Recovery):
         # (docs/decisions/0005-key-space-and-stateless-workers.md).
         self.cache.pop(str(g.action), None)
         self.kb.executed(g.action)
-        return self._observe(), g
+        seen = self._observe()
+        if g.action.name in PICK_ACTIONS and self._left_behind(g, seen):
+            seen = self._let_go(g)
+        return seen, g
+
+    def _left_behind(self, g: ActionGeometry, seen: WorldState) -> bool:
+        """Whether the hand closed on the object but the lift left it standing where it
+        stood: it slid through the fingers (a grasp far off the object's axis, a hand
+        placed for a base that docked elsewhere). Carried on like that it drags along
+        its support, and no motion starts from there."""
+        if seen.held is None or seen.held.object_id != g.object_id:
+            return False
+        obj = next((o for o in seen.scene.objects if o.id == g.object_id), None)
+        if obj is None:
+            return False
+        rise = float(obj.pose.xyz[2]) - float(g.object_pose.xyz[2])
+        return rise < self.settings.lifted_fraction * LIFT_HEIGHT
+
+    def _let_go(self, g: ActionGeometry) -> WorldState:
+        """Open the hand where it is (the object stands on its support, held by the
+        fingers' tips), and look again: a failed grasp, re-planned from there."""
+        self.emit(
+            "replan",
+            f"{g.object_id} did not come up with the hand: it slid through the fingers, "
+            "and is let go of where it stands",
+            reason="slipped",
+            added=[],
+        )
+        release = ExecuteRequest(
+            run_id=self.run_id,
+            action=g.action,
+            object_id=g.object_id,
+            gripper="open",
+            approach=EMPTY_TRAJECTORY,
+            engage=EMPTY_TRAJECTORY,
+            retreat=EMPTY_TRAJECTORY,
+            final=False,
+        )
+        self._execute_call(release)
+        return self._observe()
 
     def _carry(
         self, g: ActionGeometry, m: MotionReply

@@ -76,6 +76,9 @@ class RunSettings:
     check_grasp_before_release: bool = True
     grasps_from_above: GraspsFromAbove = "last_resort"  # RunRequest.grasps_from_above
     grasp_drift_tolerance: float = 0.035
+    # A picked object in the hand that rose less than this part of the lift slid
+    # through the fingers: the hand lets go of it (see Run._left_behind).
+    lifted_fraction: float = 0.5
     # A cylinder that turned more than this (rad) in the hand, and for which no set-down
     # can be bound as it is now, is not let go of (see Run._carry).
     release_drift_limit: float = 0.087

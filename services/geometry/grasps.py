@@ -15,11 +15,10 @@ import numpy as np
 import pinocchio as pin
 
 from proto.scene import Cylinder
-from services.geometry.poses import LYING_TILT
+from services.geometry.poses import LIFT_HEIGHT, LYING_TILT
 from services.geometry.transforms import translation
 
 APPROACH_STANDOFF = 0.08  # m back along the approach for pick pre_q and place post_q
-LIFT_HEIGHT = 0.05  # m straight up for pick post_q and place pre_q
 GRASP_HEIGHT_FRACTION = 0.5  # where along the cylinder's height the tool frame sits
 # Where no side grasp at mid-height has any IK solution (an object at the edge of the
 # arm's reach), grasps higher up are tried, in this order: the shoulder is above the

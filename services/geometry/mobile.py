@@ -116,6 +116,16 @@ def base_offset(a: Pose, b: Pose) -> tuple[float, float]:
     return math.dist(a.xyz[:2], b.xyz[:2]), abs(math.remainder(b.rpy[2] - a.rpy[2], 2.0 * math.pi))
 
 
+def base_shift(a: Pose | None, b: Pose | None, reach: float = 1.0) -> float:
+    """How far (m, at most) a point `reach` out from the base moves when the base goes
+    from `a` to `b`: what a binding made for one base pose is off by at the other. Zero
+    when either is None (a fixed arm, whose bindings name no base)."""
+    if a is None or b is None:
+        return 0.0
+    distance, turn = base_offset(a, b)
+    return distance + reach * turn
+
+
 def arm_root_xy(base: MobileBase, at: Pose) -> tuple[float, float]:
     return _to_world(at, base.arm_mount[0], base.arm_mount[1])
 

@@ -14,6 +14,11 @@ from proto.scene import Pose
 # blockage it is part of (recovery.py) both start there.
 LYING_TILT = 1.0
 
+# How far (m) a pick lifts its object straight up before carrying it (its post_q), and
+# a place comes down onto its spot (pre_q): the reasoner's lift (grasps.py) and the
+# executive's look at whether a picked object came up with the hand (execution.py).
+LIFT_HEIGHT = 0.05
+
 
 def z_axis(pose: Pose) -> np.ndarray:
     """The z axis of a pose's rotation: the third column of Rz(yaw) Ry(pitch) Rx(roll),

@@ -9,7 +9,9 @@ from typing import Generic, Literal, Protocol, TypeVar
 import numpy as np
 
 from proto.messages import Action, ActionGeometry, Failure
+from proto.scene import Pose
 from services.geometry.ik import LOCAL_OPTIONS, IkOptions, InverseKinematics
+from services.geometry.mobile import base_shift
 from services.geometry.robot import FloatArray, RobotModel
 from services.geometry.timing import segment_duration
 from services.reasoner.base_poses import DEFAULT_BASE_OPTIONS, BasePoseOptions
@@ -127,6 +129,10 @@ class BindContext:
     index: int
     action: Action
     base_xy: tuple[float, float] = (0.0, 0.0)  # the robot base in the world plane
+    # A mobile robot's base pose the check binds from (None for a fixed arm): a binding
+    # records it, and a hint made for another base pose is not reused (its arm
+    # configurations reach for the object from where the base stood).
+    base: Pose | None = None
     counters: Counters = field(default_factory=Counters)
     avoid: tuple[tuple[float, float], ...] = ()  # spots (x, y) a placement must keep off
     protected: tuple[str, ...] = ()  # objects named as obstructors only as a last resort
@@ -142,6 +148,10 @@ class BindContext:
     # between a slot's samples tried (`yaws_between`): with a lower grasp that
     # reaches none of them, the pick is bound higher instead, for fewer IK calls.
     grasp_final: bool = True
+
+    def fits_base(self, hint: ActionGeometry) -> bool:
+        """Whether `hint` was bound for (about) the base pose this check binds from."""
+        return base_shift(hint.base, self.base) <= self.options.hint_position_tolerance
 
     def fail(
         self,

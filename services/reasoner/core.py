@@ -163,6 +163,7 @@ def check_fixed(request: CheckRequest, options: ReasonerOptions = DEFAULT_OPTION
             action=action,
             counters=counters,
             base_xy=(float(base.translation[0]), float(base.translation[1])),
+            base=scene.robot.base if robot.facts.mobile is not None else None,
             avoid=avoid.get(index, ()),
             protected=tuple(request.protected),
             corridor_to=_goal_xy(world),

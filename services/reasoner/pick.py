@@ -130,6 +130,7 @@ def _geometry(ctx: BindContext, obj: MovableObject, configs: PickConfigs) -> Act
         grasp=se3_to_pose(configs.grasp),
         placement=None,
         object_pose=obj.pose.model_copy(),
+        base=ctx.base,
     )
 
 
@@ -139,7 +140,7 @@ def _from_hint(
     """The paper's IK cache: an earlier binding of the same action, if still good."""
     opts = ctx.options
     for i, hint in enumerate(ctx.hints):
-        if hint.action != ctx.action or hint.object_id != obj.id:
+        if hint.action != ctx.action or hint.object_id != obj.id or not ctx.fits_base(hint):
             continue
         if position_distance(hint.object_pose, obj.pose) > opts.hint_position_tolerance:
             continue

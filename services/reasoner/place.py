@@ -115,6 +115,7 @@ def bind_place(
             and hint.object_id == obj_id
             and hint.placement is not None
             and support.slot_pose is None
+            and ctx.fits_base(hint)
             and spot_free(ctx, hint.placement, shape, others)
         ):
             spots.insert(0, np.array(hint.placement.xyz[:2], dtype=np.float64))
@@ -147,6 +148,7 @@ def bind_place(
             (np.array(h.placement.xyz[:2], dtype=np.float64), float(h.placement.rpy[2]))
             for h in ctx.hints
             if h.action == ctx.action and h.object_id == obj_id and h.placement is not None
+            and ctx.fits_base(h)
         ),
         None,
     )

@@ -76,7 +76,12 @@ def placement_from_hint(
     grasp = pose_to_se3(held.grasp)
     others = predicted.others(obj.id)
     for i, hint in enumerate(ctx.hints):
-        if hint.action != ctx.action or hint.object_id != obj.id or hint.placement is None:
+        if (
+            hint.action != ctx.action
+            or hint.object_id != obj.id
+            or hint.placement is None
+            or not ctx.fits_base(hint)
+        ):
             continue
         hint_grasp = pose_to_se3(hint.grasp)
         shift = float(np.linalg.norm(hint_grasp.translation - grasp.translation))
@@ -108,4 +113,5 @@ def place_geometry(
         grasp=held.grasp.model_copy(),
         placement=configs.placement,
         object_pose=obj.pose.model_copy(),
+        base=ctx.base,
     )

@@ -74,8 +74,10 @@ class ScriptedWorld:
         bump_after: int | None = None,
         blockers: tuple[str, ...] = ("object_1",),
         seeded: bool = False,
+        slips: tuple[str, ...] = (),
     ) -> None:
         self.poses = {o.id: o.pose for o in SCENE.objects}
+        self.slips = list(slips)  # objects whose next grasp slides through the fingers
         self.blockers = blockers
         self.seeded = seeded
         self.holding: str | None = None
@@ -129,10 +131,17 @@ class ScriptedWorld:
         # One second of robot time per leg of motion.
         legs = sum(1 for tr in (req.approach, req.engage, req.retreat) if tr.t)
         if not req.final:
+            if req.gripper == "open" and not legs:  # the hand let go where it is
+                self.holding = None
             return ExecuteReply(duration_s=float(legs), holding=self.holding)
         self.executed.append(str(req.action))
         if req.gripper == "close":
             self.holding = req.object_id
+            if req.object_id in self.slips:  # in the hand, but left standing
+                self.slips.remove(req.object_id)
+            else:  # lifted with the hand
+                x, y, z = self.poses[req.object_id].xyz
+                self.poses[req.object_id] = Pose(xyz=(x, y, z + 0.05))
         else:
             self.holding = None
             self.poses[req.object_id] = Pose(xyz=(0.3, 0.3, 0.096))
@@ -173,6 +182,28 @@ def test_obstruction_is_learned_then_cleared() -> None:
     assert result.timing.execution_s == 9.0
     # The first plan knew nothing; the second knew the obstruction.
     assert [len([f for f in p.init if f.name == "obstructs"]) for p in world.plans] == [0, 1]
+
+
+@pytest.mark.parametrize("baseline", [False, True])
+def test_an_object_left_standing_by_the_lift_is_let_go_of_and_picked_again(
+    baseline: bool,
+) -> None:
+    # The hand closes on object_1 but the lift leaves it where it stood (it slid
+    # through the fingers): carried on, it would drag along the table.
+    world = ScriptedWorld(slips=("object_1",))
+    result, events = _run(world, horizon=4, baseline=baseline)
+    assert result.status == "succeeded"
+    assert result.actions[:2] == ["pick(object_1, table)", "pick(object_1, table)"]
+    assert any(k == "replan" and "object_1 did not come up with the hand" in m for k, m in events)
+    assert any(k == "mismatch" and "holding nothing, expected object_1" in m for k, m in events)
+    assert result.grasp_failures == 1
+
+
+def test_a_lifted_object_is_kept_in_the_hand() -> None:
+    world = ScriptedWorld()
+    result, events = _run(world, horizon=4)
+    assert result.status == "succeeded" and result.grasp_failures == 0
+    assert not any("did not come up" in m for _, m in events)
 
 
 def test_horizon_one_executes_without_seeing_the_blockage_ahead() -> None:

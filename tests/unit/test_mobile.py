@@ -80,6 +80,31 @@ def test_a_window_with_drives_is_bound_from_the_base_poses_it_chooses(robot: Rob
     assert in_tray(world.scene, world.scene.object("green_0").pose)
 
 
+def test_a_binding_is_reused_only_from_the_base_pose_it_was_made_for(robot: RobotModel) -> None:
+    # A dock 2 cm off (under the mismatch tolerance: no re-plan) still moves the hand
+    # 2 cm off the cylinder if the binding made for the planned pose were reused.
+    scene = with_tray(load_scene("sort_clutter/8_cylinders"))
+    start = State(scene=scene, q=list(robot.home))
+    pick = act("pick", "red_0", "table_3")
+    planned = check(CheckRequest(state=start, actions=[act("navigate", "table_3"), pick], seed=3))
+    assert planned.failure is None, planned.failure
+    drive, bound = planned.geometry
+    assert drive.base is not None and bound.base == drive.base
+    there = predicted_world(start, drive)
+    same = check(CheckRequest(state=there, actions=[pick], hints=[bound], seed=4))
+    assert same.failure is None and same.geometry[0].q == bound.q  # the cached binding
+    x, y, _ = drive.base.xyz
+    off = drive.base.model_copy(update={"xyz": (x + 0.02, y, 0.0)})
+    docked = State(scene=with_base(there.scene, off), q=there.q)
+    rebound = check(CheckRequest(state=docked, actions=[pick], hints=[bound], seed=4))
+    assert rebound.failure is None, rebound.failure
+    g = rebound.geometry[0]
+    assert g.q != bound.q and g.base == docked.scene.robot.base
+    tool = CollisionWorld(robot, docked).tool_pose(g.q)
+    target = np.array(docked.scene.object("red_0").pose.xyz)
+    assert np.linalg.norm(tool.translation - target) < 0.01
+
+
 def _drive_with_load(robot: RobotModel, dock_noise: float, seed: int = 1
                      ) -> tuple[SimWorld, State, ActionGeometry]:
     """A world with four cylinders in the tray, driven from table_3's side to table_1."""
