@@ -25,6 +25,14 @@ sets:
         modes: [baseline, 2, 4, 6, 8, inf]
         move_prob: 0.1
         trials: 5
+  changing_sort_clutter:
+    title: "Sort Clutter, changing environment, P = 0.2, docking error 2 cm (the paper's Tables 6 and 7)"
+    # P and the docking error are the scenes' own (move_prob, base_dock_noise); one grid
+    # per size so the smaller rows finish first.
+    grids:
+      - {scenarios: ["sort_clutter/4_cylinders"], robots: [husky_ur5], modes: [baseline, 2, 4, 6, 8, inf], trials: 15}
+      - {scenarios: ["sort_clutter/8_cylinders"], robots: [husky_ur5], modes: [baseline, 2, 4, 6, 8, inf], trials: 15}
+      - {scenarios: ["sort_clutter/12_cylinders"], robots: [husky_ur5], modes: [baseline, 2, 4, 6, 8, inf], trials: 15}
   validation:
     title: "Validation: 35 generated Clutter Table instances (sizes 20-50), h = 4"
     # scenarios/validation/ was made once with
