@@ -11,6 +11,7 @@ from pydantic import ValidationError
 
 from proto.runs import RunRequest
 from proto.scene import Scene
+from services.common.robots import ROBOTS
 
 _DEFAULT_ROOT = Path(__file__).resolve().parents[2] / "scenarios"
 
@@ -85,6 +86,7 @@ def scene_for(request: RunRequest) -> Scene:
     if request.robot is not None and request.robot != scene.robot.name:
         robot = scene.robot.model_copy(update={"name": request.robot})
         scene = scene.model_copy(update={"robot": robot})
+    _check_robot_fits(scene)
     overrides = {
         k: v
         for k in ("move_prob", "grasp_fail_prob", "perception_noise")
@@ -96,6 +98,31 @@ def scene_for(request: RunRequest) -> Scene:
         perturbation = scene.perturbation.model_copy(update=overrides)
         scene = scene.model_copy(update={"perturbation": perturbation})
     return scene
+
+
+# The domains whose tables are driven between; every other domain is one fixed arm's.
+DRIVING_DOMAINS = frozenset({"sort_clutter"})
+
+
+def _check_robot_fits(scene: Scene) -> None:
+    """Refuse a robot that cannot act in the scene's domain: a fixed arm cannot drive,
+    and a mobile base has no pose of its own in a fixed-arm scene."""
+    facts = ROBOTS.get(scene.robot.name)
+    if facts is None:
+        return  # the request's and the scene's schemas name the robots
+    mobile = facts.mobile is not None
+    drives = scene.domain in DRIVING_DOMAINS
+    if drives and not mobile:
+        raise ScenarioError(
+            f"robot: {scene.robot.name} is a fixed arm, and the {scene.domain} domain "
+            "drives between tables (use husky_ur5)"
+        )
+    if mobile and not drives:
+        fixed = ", ".join(n for n, f in ROBOTS.items() if f.mobile is None)
+        raise ScenarioError(
+            f"robot: {scene.robot.name} drives between tables, and the {scene.domain} "
+            f"domain has no drives (use a fixed arm: {fixed})"
+        )
 
 
 def scenario_names() -> list[str]:

@@ -24,9 +24,11 @@ def test_the_committed_manifest_loads_and_names_each_paper_table() -> None:
     manifest = load_manifest(ROOT / "docs/results/plan.yaml")
     counts = {name: len(set_trials(s)) for name, s in manifest.sets.items()}
     # 90 instances x 2 robots x 5 horizons; x 6 modes; 2 scenes x 2 x 6 x 5 seeds;
-    # 35 generated instances x 2 robots x (static, changing).
+    # 3 Sort Clutter scenes x 6 modes x 15 seeds; 35 generated instances x 2 robots x
+    # (static, changing).
     assert counts == {
-        "static": 900, "changing_clutter": 1080, "changing_non_monotonic": 120, "validation": 140,
+        "static": 900, "changing_clutter": 1080, "changing_non_monotonic": 120,
+        "changing_sort_clutter": 270, "validation": 140,
     }
 
 

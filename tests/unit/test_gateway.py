@@ -116,6 +116,17 @@ def test_a_submission_queues_then_starts_on_an_executive(tmp_path: Path) -> None
     assert rec["status"] == "succeeded" and rec["result"]["actions"] == ["pick(object_0, table)"]
 
 
+def test_a_mobile_manipulator_run_starts_with_its_docking_error(tmp_path: Path) -> None:
+    ex = Executives()
+    http, _, keeper, _ = _gateway(tmp_path, ex)
+    body = {"scenario": "sort_clutter/4_cylinders", "robot": "husky_ur5", "dock_noise": 0.03}
+    r = http.post("/v1/runs", json=body, headers=auth())
+    assert r.status_code == 202, r.text
+    keeper.tick()
+    scene = ex.started[0].scene
+    assert scene.robot.name == "husky_ur5" and scene.perturbation.base_dock_noise == 0.03
+
+
 NAN_SCENE = (
     '{"scene": {"name": "x", "surfaces": [{"id": "table", "pose": {"xyz": [NaN, 0, 0]},'
     ' "size": [1, 1, 0.1]}], "objects": [], "goal": {"on": {"table": "table"}}}}'
@@ -131,6 +142,10 @@ NAN_SCENE = (
         ({**RUN, "baseline": "yes"}, "baseline"),
         ({**RUN, "seed": -1}, "seed"),
         ({**RUN, "robot": "r2d2"}, "robot"),
+        ({**RUN, "robot": "husky_ur5"}, "robot"),
+        ({"scenario": "sort_clutter/4_cylinders", "robot": "panda"}, "robot"),
+        ({"scenario": "sort_clutter/4_cylinders", "dock_noise": -0.01}, "dock_noise"),
+        ('{"scenario": "sort_clutter/4_cylinders", "dock_noise": NaN}', "dock_noise"),
         ({"scenario": "x" * 5000}, "scenario"),
         ({"scenario": "/work/main/compose.yaml"}, "scenario"),
         ({"scenario": "../compose"}, "scenario"),

@@ -54,7 +54,8 @@ def submit(
     try:
         scene_for(req)
     except ScenarioError as exc:
-        field = "scenario" if str(exc).startswith("scenario") else "scene"
+        named = str(exc).split(":", 1)[0]
+        field = named if named in ("scenario", "robot") else "scene"
         raise ApiError(422, ["body", field], str(exc), "invalid_scenario") from None
     if len(store.queued()) >= settings.max_queued:
         raise ApiError(
