@@ -29,8 +29,12 @@ TRAY_MASS = 20.0
 # N: the constraint holding the tray to the base outweighs the tray and its load many
 # times over.
 TRAY_HOLD_FORCE = 5000.0
-# The docking error is driven out over this long (s), smoothly, after the path's end.
+# A base eased onto a pose (the docking error after a path's end, or a path's start
+# off where the base stands) moves for at least this long (s), and longer where its
+# acceleration limits ask.
 DOCK_SETTLE_S = 0.5
+# Poses of an eased move (the steps between them are interpolated).
+EASE_POINTS = 26
 # A drive may exceed the base's rated speed by this factor before it is refused.
 SPEED_MARGIN = 1.1
 
@@ -129,16 +133,33 @@ class BaseDrive:
         self._base_pose = (float(track[-1][0]), float(track[-1][1]), float(track[-1][2]))
         return n
 
-    def _dock_error_path(self, error: tuple[float, float, float]) -> tuple[np.ndarray, np.ndarray]:
-        """From the path's end to the pose off it by `error` (base frame), eased in."""
+    def _ease_to(self, goal: BasePose) -> int:
+        """Move the base smoothly (a half cosine) from where it stands to `goal`, within
+        its acceleration limits; the steps taken (none if it is there)."""
+        assert self._mobile is not None
+        x, y, yaw = self._base_pose
+        start = np.array([x, y, yaw])
+        end = np.array([goal[0], goal[1], yaw + math.remainder(goal[2] - yaw, 2.0 * math.pi)])
+        distance = math.dist(start[:2], end[:2])
+        turn = abs(end[2] - start[2])
+        if distance < 1e-9 and turn < 1e-9:
+            return 0
+        # A half-cosine move of d over T peaks at d pi^2 / (2 T^2) acceleration.
+        duration = max(
+            DOCK_SETTLE_S,
+            math.pi * math.sqrt(distance / (2.0 * self._mobile.max_acceleration)),
+            math.pi * math.sqrt(turn / (2.0 * self._mobile.max_yaw_acceleration)),
+        )
+        k = np.linspace(0.0, 1.0, EASE_POINTS)
+        ease = (1.0 - np.cos(math.pi * k)) / 2.0
+        return self._drive_to(start + ease[:, None] * (end - start), k * duration)
+
+    def _docked_pose(self, error: tuple[float, float, float]) -> BasePose:
+        """The pose off where the base stands by `error` (base frame)."""
         x, y, yaw = self._base_pose
         dx, dy, dyaw = error
         c, s = math.cos(yaw), math.sin(yaw)
-        goal = np.array([x + dx * c - dy * s, y + dx * s + dy * c, yaw + dyaw])
-        k = np.linspace(0.0, 1.0, 26)
-        ease = (1.0 - np.cos(math.pi * k)) / 2.0
-        start = np.array([x, y, yaw])
-        return start + ease[:, None] * (goal - start), k * DOCK_SETTLE_S
+        return (x + dx * c - dy * s, y + dx * s + dy * c, yaw + dyaw)
 
     def base_frame_pose(self) -> Pose | None:
         """The base's exact pose (for viewers), None for a fixed arm."""

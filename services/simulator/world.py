@@ -231,11 +231,15 @@ class SimWorld(Perception, BaseDrive):
         assert self._mobile is not None and request.drive is not None
         stow = check_trajectory("approach", request.approach, self._bounds, self.q())
         times, poses = check_drive(request.drive, self._mobile, self.base_pose)
-        steps = self._follow(stow) + self._drive_to(poses, times)
+        steps = self._follow(stow)
+        # A path planned for a pose the base is near but not at (the baseline's plan,
+        # made before the docking error): the base is first eased onto its start, as its
+        # controller would, not jerked there in one step.
+        steps += self._ease_to((float(poses[0][0]), float(poses[0][1]), float(poses[0][2])))
+        steps += self._drive_to(poses, times)
         dock = self.perturber.dock_error()
         if dock != (0.0, 0.0, 0.0):
-            settle, at = self._dock_error_path(dock)
-            steps += self._drive_to(settle, at)
+            steps += self._ease_to(self._docked_pose(dock))
         for _ in range(self._steps_for(self.physics.hold_s)):
             self._step()
         held = self.holding()

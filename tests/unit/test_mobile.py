@@ -157,6 +157,28 @@ def test_cylinders_in_the_tray_ride_a_drive_upright(robot: RobotModel) -> None:
         world.close()
 
 
+def test_a_drive_planned_from_a_pose_the_base_is_near_eases_it_onto_the_path(
+    robot: RobotModel,
+) -> None:
+    """The baseline's drives are planned before the docking error: the base stands a
+    few centimetres off the path's start, and is brought onto it without a jolt that
+    tips what rides in the tray."""
+    world, state, g = _drive_with_load(robot, dock_noise=0.0)
+    world.close()
+    off = Pose(xyz=(1.55 - 0.025, -0.01, 0.0), rpy=(0.0, 0.0, 0.03))
+    world = SimWorld(with_base(state.scene, off), seed=1)
+    try:
+        _execute(world, state, g)
+        seen = observed_world(state.scene, world.observe()).scene
+        for oid in ("red_0", "red_1", "green_0", "green_1"):
+            pose = seen.object(oid).pose
+            assert in_tray(seen, pose), oid
+            assert max(abs(pose.rpy[0]), abs(pose.rpy[1])) < 0.05, oid  # upright
+        assert seen.robot.base.xyz[:2] == pytest.approx(g.base.xyz[:2], abs=1e-6)  # type: ignore[union-attr]
+    finally:
+        world.close()
+
+
 def test_the_docking_error_is_seeded_and_a_base_off_its_pose_is_a_mismatch(
     robot: RobotModel,
 ) -> None:
