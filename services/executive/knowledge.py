@@ -16,6 +16,8 @@ MOVED_DISTANCE = 1e-3
 
 # Obstruction facts: seen from every base pose tried, or from where a mobile base stands.
 OBSTRUCTIONS = frozenset({"obstructs", "obstructsHere"})
+# What a mobile base's next drive forgets: seen from where it stands alone.
+SEEN_FROM_HERE = frozenset({"obstructsHere", "outOfReach"})
 
 
 class Knowledge:
@@ -51,9 +53,18 @@ class Knowledge:
 
         `from_here`: the failure was seen from where a mobile base stands, not from every
         base pose the reasoner tried near its station; it is learned as
-        obstructsHere(o, target), which the base's next drive forgets."""
+        obstructsHere(o, target), which the base's next drive forgets; an object that no
+        grasp reaches from there, with nothing movable to blame, as outOfReach(object),
+        which the planner answers with a drive or a re-dock."""
         now = now or world
         blocks = "obstructsHere" if from_here else "obstructs"
+        if (
+            from_here
+            and failure.reason == "unreachable"
+            and failure.action.name == "pick"
+            and not failure.obstructors
+        ):
+            return self._add([Fact(name="outOfReach", args=[failure.action.args[0]])])
         holding_now = now.held is not None
         objects = {o.id: o for o in world.scene.objects}
         objects_now = {o.id: o for o in now.scene.objects}
@@ -96,6 +107,12 @@ class Knowledge:
                     new.append(f)
         return new
 
+    def _add(self, facts: list[Fact]) -> list[Fact]:
+        """Learn `facts`; those that were not known yet."""
+        new = [f for f in facts if str(f) not in self._facts]
+        self._facts.update((str(f), f) for f in new)
+        return new
+
     def break_cycles(self) -> set[str]:
         """Forget obstructions that block each other in a cycle (a obstructs b, b
         obstructs a: no plan can start), returning the objects caught in them. Each
@@ -121,7 +138,7 @@ class Knowledge:
             # What was seen blocking from the base's old pose is unknown from its new
             # one (the authors' code cleared obstructions on arrival; the domain's
             # drives do the same); what blocked from every pose tried stays.
-            self._facts = {k: f for k, f in self._facts.items() if f.name != "obstructsHere"}
+            self._facts = {k: f for k, f in self._facts.items() if f.name not in SEEN_FROM_HERE}
         if action.name in PICK_ACTIONS:
             moved = action.args[0]
             self._facts = {

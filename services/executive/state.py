@@ -19,6 +19,7 @@ from proto.scene import TRAY_ID, Pose, Scene, Surface
 from services.executive import mobile_facts
 from services.geometry.mobile import (
     base_offset,
+    base_shift,
     in_tray,
     mobile_base,
     placed_base,
@@ -32,10 +33,6 @@ from services.geometry.predict import predicted_world as predicted_world
 # and a few millimetres of perception noise, well below the paper's Clutter
 # perturbation of (+0.02, +0.02) m, i.e. 2.8 cm.
 DEFAULT_POSITION_TOLERANCE = 0.015
-# A base this far (m, rad) from its planned pose has docked off it: beyond what the
-# reasoner's docking margin absorbs (docs/decisions/0037-mobile-manipulation.md).
-BASE_POSITION_TOLERANCE = 0.03
-BASE_YAW_TOLERANCE = 0.05
 # An object whose axis turned this far (rad) from the expected one has tipped: leaning
 # on a neighbour or lying down, which the next grasp must know (perception noise here
 # is on positions only).
@@ -64,8 +61,13 @@ def mismatches(
     """What differs between the expected and the perceived world, in words."""
     out = []
     if mobile_base(expected.scene) is not None:
-        metres, yaw = base_offset(expected.scene.robot.base, seen.scene.robot.base)
-        if metres > BASE_POSITION_TOLERANCE or yaw > BASE_YAW_TOLERANCE:
+        # A base off its planned pose moves the hand by its offset plus its turn at the
+        # arm's reach: a mismatch as soon as that is more than an object's move that
+        # counts as one, for motions made for the planned pose would miss by as much
+        # (docs/decisions/0037-mobile-manipulation.md).
+        planned, docked = expected.scene.robot.base, seen.scene.robot.base
+        if base_shift(planned, docked) > tolerance:
+            metres, yaw = base_offset(planned, docked)
             out.append(f"the base stands {metres * 100:.1f} cm and {math.degrees(yaw):.1f} "
                        "degrees off its planned pose")
     exp_held = expected.held.object_id if expected.held else None

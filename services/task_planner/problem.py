@@ -80,6 +80,7 @@ DOMAINS: dict[str, DomainSpec] = {
             "inHand": _IN_HAND,
             "obstructs": _OBSTRUCTS,
             "obstructsHere": FactSpec("obstructs-here", ("object", "thing")),
+            "outOfReach": FactSpec("out-of-reach", ("object",)),
             "near": FactSpec("near", ("station",)),
             "loaded": FactSpec("loaded", ("object",)),
             "within": FactSpec("within", ("slot", "station")),

@@ -15,7 +15,7 @@ from proto.scene import Pose, Scene
 from services.common.scenarios import load_scene
 from services.executive.mobile_facts import base_facts
 from services.executive.state import (
-    BASE_POSITION_TOLERANCE,
+    DEFAULT_POSITION_TOLERANCE,
     mismatches,
     observed_world,
     symbolic_facts,
@@ -202,11 +202,15 @@ def test_the_docking_error_is_seeded_and_a_base_off_its_pose_is_a_mismatch(
         moved = with_base(expected.scene, Pose(xyz=(x + dx, y, 0.0), rpy=(0.0, 0.0, yaw)))
         return expected.model_copy(update={"scene": moved})
 
-    beyond = mismatches(expected, seen_at(BASE_POSITION_TOLERANCE + 0.01))
-    assert beyond and beyond[0].startswith("the base stands 4.0 cm")
+    beyond = mismatches(expected, seen_at(DEFAULT_POSITION_TOLERANCE + 0.01))
+    assert beyond and beyond[0].startswith("the base stands 2.5 cm")
     # Under the tolerance nothing differs: the cylinders in the tray moved with the base
     # and are compared where they stand in it.
-    assert mismatches(expected, seen_at(BASE_POSITION_TOLERANCE - 0.01)) == []
+    assert mismatches(expected, seen_at(DEFAULT_POSITION_TOLERANCE - 0.01)) == []
+    # A turn counts at the arm's reach: 1 degree moves the hand 1.7 cm.
+    x, y, yaw = planned
+    turned = with_base(expected.scene, Pose(xyz=(x, y, 0.0), rpy=(0.0, 0.0, yaw + 0.0175)))
+    assert mismatches(expected, expected.model_copy(update={"scene": turned}))
 
 
 def test_a_drive_forgets_what_blocked_from_the_old_pose_alone(robot: RobotModel) -> None:
@@ -222,6 +226,11 @@ def test_a_drive_forgets_what_blocked_from_the_old_pose_alone(robot: RobotModel)
                  from_here=here)
     assert {str(f) for f in kb.facts} == {"(obstructsHere red_0 blue_0)",
                                             "(obstructs yellow_1 blue_1)"}
+    # Out of reach from here, nothing to blame: a drive or re-dock is what helps.
+    for here in (True, False):
+        kb.learn(Failure(action_index=0, action=act("pick", "green_0", "table_3"),
+                         reason="unreachable", target="green_0"), world, from_here=here)
+    assert "(outOfReach green_0)" in {str(f) for f in kb.facts} and len(kb.facts) == 3
     kb.executed(act("navigate", "table_3"))
     assert {str(f) for f in kb.facts} == {"(obstructs yellow_1 blue_1)"}
     kb.executed(act("pick", "yellow_1", "table_3"))

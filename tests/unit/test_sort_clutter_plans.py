@@ -51,6 +51,7 @@ class Replay:
     within: dict[str, str] = field(default_factory=dict)
     obstructs: set[tuple[str, str]] = field(default_factory=set)
     obstructs_here: set[tuple[str, str]] = field(default_factory=set)
+    out_of_reach: set[str] = field(default_factory=set)
     near: str | None = None
     hand: str | None = None
     taken_at: str | None = None
@@ -67,6 +68,8 @@ class Replay:
                 self.obstructs.add((f.args[0], f.args[1]))
             elif f.name == "obstructsHere":
                 self.obstructs_here.add((f.args[0], f.args[1]))
+            elif f.name == "outOfReach":
+                self.out_of_reach.add(f.args[0])
             elif f.name == "near":
                 self.near = f.args[0]
 
@@ -80,11 +83,12 @@ class Replay:
             assert args[0] in STATIONS
             # From the new pose (another station's, or a re-dock), what was seen
             # blocking from the old pose alone is unknown.
-            self.obstructs_here = set()
+            self.obstructs_here, self.out_of_reach = set(), set()
             self.near, self.drives = args[0], self.drives + 1
         elif name in ("pick", "unstack"):
             a, b = args
             assert self.hand is None and self.on.get(a) == b and self._reachable(a)
+            assert a not in self.out_of_reach, f"{a} is out of reach from here"
             assert (b if name == "pick" else self.within[b]) == self.near, "out of the arm's reach"
             del self.on[a]
             self.hand, self.taken_at = a, self.near
@@ -190,6 +194,25 @@ def test_a_cycle_of_obstructions_at_the_station_is_left_by_re_docking() -> None:
     assert reply.status == "solved"
     assert reply.plan[0] == Action(name="navigate", args=["table_3"])
     replayed(request, reply.plan)
+
+
+def test_an_object_out_of_reach_from_where_the_base_stands_is_picked_after_a_re_dock(
+) -> None:
+    """No grasp of red_0 reaches from where the base stands at table_3: the plan moves
+    the base at that table (a re-dock) before it picks red_0."""
+    request = sort_request(4)
+    # Only red_0 is left on table_3.
+    sorted_ = {"blue_0": "blue_target_0", "yellow_0": "yellow_target_0",
+               "green_0": "green_target_0"}
+    request.init = [f for f in request.init
+                    if not (f.name == "on" and f.args[0] in sorted_)]
+    request.init += [fact("on", o, s) for o, s in sorted_.items()]
+    request.init += [fact("near", "table_3"), fact("outOfReach", "red_0")]
+    reply = solve(request)
+    assert reply.status == "solved"
+    assert reply.plan[:2] == [Action(name="navigate", args=["table_3"]),
+                              Action(name="pick", args=["red_0", "table_3"])]
+    replayed(request, reply.plan)  # never picks red_0 from the pose it is out of reach from
 
 
 def test_what_blocked_from_every_pose_tried_survives_the_drives() -> None:

@@ -9,6 +9,8 @@
 ;   obstructs(o, x)        (obstructs o x)   o blocks reaching object, station or slot x
 ;                                             from every base pose the reasoner tried
 ;   obstructsHere(o, x)    (obstructs-here o x)  the same, seen from where the base stands
+;   outOfReach(a)          (out-of-reach a)  no grasp of a reaches from where the base
+;                                             stands (a drive or re-dock forgets it)
 ;   near(t)                (near t)          the base stands where the arm works on t
 ;   loaded(a)              (loaded a)        a rides in the tray
 ;   within(s, t)           (within s t)      slot s lies on station t
@@ -44,6 +46,7 @@
     (free ?s - slot)
     (obstructs ?o - movable ?x - thing)
     (obstructs-here ?o - movable ?x - thing)
+    (out-of-reach ?a - movable)
     (near ?t - station)
     (lost)
     (within ?s - slot ?t - station)
@@ -55,14 +58,15 @@
     (travel ?from ?to - station) - number
     (approach ?to - station) - number)
 
-  ; The base stands at a new pose after any drive: what was seen blocking from the old
-  ; pose alone (obstructs-here) is unknown again; what blocked from every pose tried
-  ; (obstructs) stays.
+  ; The base stands at a new pose after any drive: what was seen blocking or out of
+  ; reach from the old pose alone (obstructs-here, out-of-reach) is unknown again; what
+  ; blocked from every pose tried (obstructs) stays.
   (:action navigate
     :parameters (?from ?to - station)
     :precondition (and (near ?from) (hand-empty) (not (near ?to)))
     :effect (and (not (near ?from)) (near ?to)
                  (forall (?o - movable ?x - thing) (not (obstructs-here ?o ?x)))
+                 (forall (?o - movable) (not (out-of-reach ?o)))
                  (increase (total-cost) (travel ?from ?to))))
 
   ; The first drive, from wherever the base stands (at no station).
@@ -77,6 +81,7 @@
     :parameters (?t - station)
     :precondition (and (near ?t) (hand-empty))
     :effect (and (forall (?o - movable ?x - thing) (not (obstructs-here ?o ?x)))
+                 (forall (?o - movable) (not (out-of-reach ?o)))
                  (increase (total-cost) (travel ?t ?t))))
 
   (:action pick
@@ -85,7 +90,8 @@
                        (hand-empty)
                        (near ?t)
                        (not (exists (?o - movable) (obstructs ?o ?a)))
-                       (not (exists (?o - movable) (obstructs-here ?o ?a))))
+                       (not (exists (?o - movable) (obstructs-here ?o ?a)))
+                       (not (out-of-reach ?a)))
     :effect (and (in-hand ?a)
                  (taken-at ?a ?t)
                  (not (hand-empty))
@@ -115,7 +121,8 @@
                        (near ?t)
                        (within ?s ?t)
                        (not (exists (?o - movable) (obstructs ?o ?a)))
-                       (not (exists (?o - movable) (obstructs-here ?o ?a))))
+                       (not (exists (?o - movable) (obstructs-here ?o ?a)))
+                       (not (out-of-reach ?a)))
     :effect (and (in-hand ?a)
                  (taken-at ?a ?t)
                  (not (hand-empty))
