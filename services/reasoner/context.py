@@ -47,6 +47,10 @@ class ReasonerOptions:
     max_spots: int = 50
     # Free space kept between a placed object and its neighbours (surface to surface).
     placement_clearance: float = 0.02
+    # A tray's spots keep this much more (m) from its edges than the object's radius:
+    # a cylinder whose footprint reaches over the edge, by perception noise or the
+    # set-down, tips at a fraction of a drive's acceleration.
+    tray_margin: float = 0.01
     # A spot whose nearest neighbour is farther than this is as good as any other
     # such spot; closer ones rank by their distance to the clutter.
     open_space: float = 0.15

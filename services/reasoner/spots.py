@@ -23,17 +23,27 @@ def standing_height(shape: Box | Cylinder) -> float:
     return shape.height if isinstance(shape, Cylinder) else shape.size[2]
 
 
-def _region(support: Support, margin: float) -> tuple[float, float, float, float]:
-    surface = support.surface
+def _sample_spots(ctx: BindContext, support: Support, radius: float) -> np.ndarray:
+    """`placement_samples` spots (x, y) drawn on the support: its declared region, or
+    its top face kept `radius` from the edges (and `tray_margin` more on a tray)."""
+    surface, n = support.surface, ctx.options.placement_samples
     if surface.placement_region is not None:
-        return surface.placement_region
-    # Without a declared region: the top face, kept `margin` from its edges (axis
-    # aligned in the world; supports here are not rotated).
+        x0, x1, y0, y1 = surface.placement_region
+        return np.column_stack([ctx.rng.uniform(x0, x1, n), ctx.rng.uniform(y0, y1, n)])
+    margin = radius + (ctx.options.tray_margin if surface.kind == "tray" else 0.0)
     cx, cy, _ = surface.pose.xyz
-    hx, hy = surface.size[0] / 2.0 - margin, surface.size[1] / 2.0 - margin
-    if hx <= 0 or hy <= 0:
-        return (cx, cx, cy, cy)
-    return (cx - hx, cx + hx, cy - hy, cy + hy)
+    hx = max(0.0, surface.size[0] / 2.0 - margin)
+    hy = max(0.0, surface.size[1] / 2.0 - margin)
+    yaw = surface.pose.rpy[2]
+    if yaw == 0.0:  # a table: drawn in the world's axes, as it always was
+        return np.column_stack(
+            [ctx.rng.uniform(cx - hx, cx + hx, n), ctx.rng.uniform(cy - hy, cy + hy, n)]
+        )
+    # A turned support (a mobile base's tray turns with it): drawn in its own axes, so
+    # no spot's footprint hangs over an edge (docs/decisions/0037-mobile-manipulation.md).
+    u, v = ctx.rng.uniform(-hx, hx, n), ctx.rng.uniform(-hy, hy, n)
+    c, s = math.cos(yaw), math.sin(yaw)
+    return np.column_stack([cx + c * u - s * v, cy + s * u + c * v])
 
 
 def _gaps(xy: np.ndarray, radius: float, others: list[MovableObject]) -> np.ndarray:
@@ -65,13 +75,7 @@ def candidate_spots(
     if support.slot_pose is not None:
         xy = np.array([support.slot_pose.xyz[:2]], dtype=np.float64)
     else:
-        x0, x1, y0, y1 = _region(support, radius)
-        xy = np.column_stack(
-            [
-                ctx.rng.uniform(x0, x1, opts.placement_samples),
-                ctx.rng.uniform(y0, y1, opts.placement_samples),
-            ]
-        )
+        xy = _sample_spots(ctx, support, radius)
     gaps = _gaps(xy, radius, others)
     free = gaps >= opts.placement_clearance
     carry = np.linalg.norm(xy - np.asarray(near), axis=1) if near is not None else None

@@ -11,7 +11,7 @@ import pytest
 
 from proto.messages import Action, ActionGeometry, CheckRequest, ExecuteRequest, MotionRequest
 from proto.messages import WorldState as State
-from proto.scene import Pose, Scene
+from proto.scene import TRAY_ID, Pose, Scene
 from services.common.scenarios import load_scene
 from services.executive.mobile_facts import base_facts
 from services.executive.state import (
@@ -20,6 +20,7 @@ from services.executive.state import (
     observed_world,
     symbolic_facts,
 )
+from services.geometry.analytic_ik import make_ik
 from services.geometry.collision import CollisionWorld
 from services.geometry.footprint import FootprintChecker
 from services.geometry.mobile import in_tray, plane_pose, station_at, with_base, with_tray
@@ -27,7 +28,10 @@ from services.geometry.predict import predicted_world
 from services.geometry.robot import RobotModel, load_robot
 from services.motion_planner.core import plan_motion
 from services.reasoner.base_poses import DEFAULT_BASE_OPTIONS
+from services.reasoner.context import BindContext, ReasonerOptions
 from services.reasoner.core import check
+from services.reasoner.predicted import Support
+from services.reasoner.spots import candidate_spots
 from services.simulator.world import SimWorld
 
 
@@ -155,6 +159,29 @@ def test_cylinders_in_the_tray_ride_a_drive_upright(robot: RobotModel) -> None:
         assert not any(f.startswith("(on red_0") for f in facts)
     finally:
         world.close()
+
+
+def test_a_turned_trays_spots_keep_every_footprint_on_it(robot: RobotModel) -> None:
+    """A tray turns with its base: its spots are drawn in its own axes, each cylinder's
+    footprint `tray_margin` inside its edges (drawn in the world's axes, one 2 cm from
+    the corner hung over it and tipped off in the drive)."""
+    yaw = 0.6
+    scene = with_tray(with_base(load_scene("sort_clutter/4_cylinders"),
+                                Pose(xyz=(1.5, 0.0, 0.0), rpy=(0.0, 0.0, yaw))))
+    tray = scene.surface(TRAY_ID)
+    options = ReasonerOptions()
+    ctx = BindContext(robot=robot, ik=make_ik(robot), rng=np.random.default_rng(0),
+                      options=options, max_grasps=8, hints=[], index=0,
+                      action=act("load", "red_0", "tray"))
+    red = scene.object("red_0").geometry
+    spots, _ = candidate_spots(ctx, Support(id=TRAY_ID, surface=tray), red, [])
+    assert len(spots) == options.max_spots
+    inside = tray.size[0] / 2.0 - red.radius - options.tray_margin  # type: ignore[union-attr]
+    c, s = math.cos(yaw), math.sin(yaw)
+    for x, y in spots:
+        dx, dy = x - tray.pose.xyz[0], y - tray.pose.xyz[1]
+        u, v = c * dx + s * dy, -s * dx + c * dy  # in the tray's axes
+        assert max(abs(u), abs(v)) <= inside + 1e-9
 
 
 def test_a_drive_planned_from_a_pose_the_base_is_near_eases_it_onto_the_path(
